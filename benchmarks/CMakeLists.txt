@@ -1,0 +1,6 @@
+file(GLOB ZS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(ZS_BENCH_SOURCES)
+  add_executable(zsweep_bench ${ZS_BENCH_SOURCES})
+  target_link_libraries(zsweep_bench PRIVATE zsweep_core zsweep_datasets zsweep_counters zsweep_reports benchmark::benchmark)
+  set_target_properties(zsweep_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()

@@ -1,0 +1,5 @@
+# File formats, generators and the dataset registry: may use zsweep's types.
+file(GLOB ZS_DATASETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(zsweep_datasets STATIC ${ZS_DATASETS_SOURCES})
+target_link_libraries(zsweep_datasets PUBLIC zsweep_core nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::PNG)
+target_compile_definitions(zsweep_datasets PRIVATE ZS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,8 @@
+# Report schema and writer, metrics, the scheduling simulator and the paper's experiments.
+file(GLOB ZS_REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(ZS_REPORTS_SOURCES)
+  add_library(zsweep_reports STATIC ${ZS_REPORTS_SOURCES})
+  target_link_libraries(zsweep_reports PUBLIC zsweep_core zsweep_datasets zsweep_counters nlohmann_json::nlohmann_json)
+else()
+  add_library(zsweep_reports INTERFACE)
+endif()

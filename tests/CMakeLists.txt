@@ -1,0 +1,9 @@
+# One Catch2 binary; every TEST_CASE becomes a ctest test. Tests tagged [slow] get the ctest
+# label "slow" and are left out of the default presets and of .ci/run.
+file(GLOB ZS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(zsweep_tests ${ZS_TEST_SOURCES})
+target_link_libraries(zsweep_tests PRIVATE zsweep_core zsweep_datasets zsweep_counters zsweep_reports Catch2::Catch2)
+target_compile_definitions(zsweep_tests PRIVATE ZS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(Catch)
+catch_discover_tests(zsweep_tests TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 600)
+catch_discover_tests(zsweep_tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow TIMEOUT 3600)

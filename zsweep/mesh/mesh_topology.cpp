@@ -1,0 +1,136 @@
+#include "zsweep/mesh/mesh_topology.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_scan.h>
+
+namespace zs {
+namespace {
+
+// A face occurrence in its smallest vertex's bucket: the other two vertices and cell*4+local.
+struct FaceUse {
+  VertexId mid, hi;
+  std::uint32_t cell_local;
+  bool same_face(const FaceUse& o) const { return mid == o.mid && hi == o.hi; }
+  bool operator<(const FaceUse& o) const {
+    if (mid != o.mid) return mid < o.mid;
+    if (hi != o.hi) return hi < o.hi;
+    return cell_local < o.cell_local;
+  }
+};
+
+std::array<VertexId, 3> sorted_face(const Tet& t, int opposite) {
+  std::array<VertexId, 3> f{};
+  int n = 0;
+  for (int k = 0; k < 4; ++k)
+    if (k != opposite) f[n++] = t[k];
+  if (f[0] > f[1]) std::swap(f[0], f[1]);
+  if (f[1] > f[2]) std::swap(f[1], f[2]);
+  if (f[0] > f[1]) std::swap(f[0], f[1]);
+  return f;
+}
+
+std::vector<std::uint64_t> exclusive_prefix(const std::vector<std::uint64_t>& counts) {
+  std::vector<std::uint64_t> off(counts.size() + 1, 0);
+  for (std::size_t i = 0; i < counts.size(); ++i) off[i + 1] = off[i] + counts[i];
+  return off;
+}
+
+// Inverts a list of (row → item) pairs into a CSR whose rows are sorted ascending, because
+// items are visited in ascending order.
+template <class ForEachPair>
+Csr invert(std::size_t rows, ForEachPair&& for_each_pair) {
+  Csr csr;
+  std::vector<std::uint64_t> count(rows, 0);
+  for_each_pair([&](std::uint32_t row, std::uint32_t) { ++count[row]; });
+  csr.offsets = exclusive_prefix(count);
+  csr.items.resize(csr.offsets.back());
+  std::vector<std::uint64_t> cursor(csr.offsets.begin(), csr.offsets.end() - 1);
+  for_each_pair([&](std::uint32_t row, std::uint32_t item) { csr.items[cursor[row]++] = item; });
+  return csr;
+}
+
+}  // namespace
+
+std::size_t MeshTopology::bytes() const {
+  return faces.size() * sizeof(faces[0]) + face_cells.size() * sizeof(face_cells[0]) +
+         cell_faces.size() * sizeof(cell_faces[0]) + vertex_faces.bytes() + vertex_cells.bytes();
+}
+
+MeshTopology build_topology(const TetMesh& mesh) {
+  const std::size_t nv = mesh.vertex_count();
+  const std::size_t nc = mesh.cell_count();
+  MeshTopology topo;
+
+  // 1. Bucket the 4·nc face occurrences by their smallest vertex (counting sort).
+  std::vector<std::uint64_t> count(nv, 0);
+  for (const Tet& t : mesh.tets)
+    for (int k = 0; k < 4; ++k) ++count[sorted_face(t, k)[0]];
+  const std::vector<std::uint64_t> bucket = exclusive_prefix(count);
+  std::vector<FaceUse> uses(bucket.back());
+  {
+    std::vector<std::uint64_t> cursor(bucket.begin(), bucket.end() - 1);
+    for (std::size_t c = 0; c < nc; ++c)
+      for (int k = 0; k < 4; ++k) {
+        const auto f = sorted_face(mesh.tets[c], k);
+        uses[cursor[f[0]]++] = {f[1], f[2], static_cast<std::uint32_t>(c * 4 + k)};
+      }
+  }
+
+  // 2. Sort each bucket and count its distinct faces, in parallel.
+  std::vector<std::uint64_t> unique(nv, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      auto* b = uses.data() + bucket[v];
+      auto* e = uses.data() + bucket[v + 1];
+      std::sort(b, e);
+      std::uint64_t u = 0;
+      for (auto* p = b; p != e; ++p)
+        if (p == b || !p->same_face(p[-1])) ++u;
+      unique[v] = u;
+    }
+  });
+  const std::vector<std::uint64_t> first_face = exclusive_prefix(unique);
+  const std::size_t nf = first_face.back();
+
+  // 3. Number the faces in bucket order and record their cells.
+  topo.faces.resize(nf);
+  topo.face_cells.assign(nf, {kNoCell, kNoCell});
+  topo.cell_faces.resize(nc);
+  std::vector<std::uint32_t> sharing(nf, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      std::uint64_t f = first_face[v] - 1;
+      for (std::uint64_t i = bucket[v]; i < bucket[v + 1]; ++i) {
+        const FaceUse& u = uses[i];
+        if (i == bucket[v] || !u.same_face(uses[i - 1])) {
+          ++f;
+          topo.faces[f] = {static_cast<VertexId>(v), u.mid, u.hi};
+        }
+        const CellId cell = u.cell_local / 4;
+        if (sharing[f] < 2) topo.face_cells[f][sharing[f]] = cell;
+        ++sharing[f];
+        topo.cell_faces[cell][u.cell_local % 4] = static_cast<FaceId>(f);
+      }
+    }
+  });
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (sharing[f] == 1) ++topo.boundary_faces;
+    if (sharing[f] > 2) ++topo.nonmanifold_faces;
+  }
+
+  // 4. Use sets.
+  topo.vertex_faces = invert(nv, [&](auto&& emit) {
+    for (std::size_t f = 0; f < nf; ++f)
+      for (VertexId v : topo.faces[f]) emit(v, static_cast<std::uint32_t>(f));
+  });
+  topo.vertex_cells = invert(nv, [&](auto&& emit) {
+    for (std::size_t c = 0; c < nc; ++c)
+      for (VertexId v : mesh.tets[c]) emit(v, static_cast<std::uint32_t>(c));
+  });
+  return topo;
+}
+
+}  // namespace zs

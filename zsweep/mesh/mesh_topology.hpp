@@ -1,0 +1,39 @@
+// MeshTopology: the view-independent connectivity the sweeps need, built once per mesh.
+// Unique faces with their one or two cells, cell→face, and vertex→face / vertex→cell use sets.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "zsweep/core/csr.hpp"
+#include "zsweep/mesh/tet_mesh.hpp"
+
+namespace zs {
+
+using FaceId = std::uint32_t;
+inline constexpr CellId kNoCell = std::numeric_limits<CellId>::max();
+
+struct MeshTopology {
+  // Vertex ids of each face, ascending; faces are numbered in lexicographic order of these.
+  std::vector<std::array<VertexId, 3>> faces;
+  // The cells on either side; cells[1] == kNoCell marks a boundary face.
+  std::vector<std::array<CellId, 2>> face_cells;
+  // cell_faces[c][k] is the face of cell c opposite its local vertex k.
+  std::vector<std::array<FaceId, 4>> cell_faces;
+  Csr vertex_faces;  // face use set of each vertex (ascending face ids)
+  Csr vertex_cells;  // cell use set of each vertex (ascending cell ids)
+  std::size_t boundary_faces = 0;
+  std::size_t nonmanifold_faces = 0;  // faces shared by more than two cells (first two kept)
+
+  std::size_t face_count() const { return faces.size(); }
+  bool is_boundary(FaceId f) const { return face_cells[f][1] == kNoCell; }
+  std::size_t bytes() const;
+};
+
+// Linear-time in the mesh size: faces are bucketed by their smallest vertex, then each small
+// bucket is sorted. Requires a mesh that passed check_mesh.
+MeshTopology build_topology(const TetMesh& mesh);
+
+}  // namespace zs
