@@ -21,6 +21,9 @@ pkg_check_modules(PAPI IMPORTED_TARGET papi)
 pkg_check_modules(CERF IMPORTED_TARGET libcerf)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Bitwise-identical images across tilings and schedulers need every plane evaluation rounded
+# the same way wherever it is inlined: never let the compiler fuse multiply-adds.
+add_compile_options(-ffp-contract=off)
 
 add_subdirectory(zsweep)
 add_subdirectory(datasets)

@@ -1,0 +1,29 @@
+// QuadratureIntegrator: the segment integral split at transfer-function knots, with the
+// optical depth exact (τ is quadratic on each piece) and ∫E·e^{−τ} by N-point Gauss–Legendre.
+#pragma once
+
+#include <vector>
+
+#include "zsweep/optics/optical_model.hpp"
+#include "zsweep/optics/transfer_function.hpp"
+
+namespace zs {
+
+class QuadratureIntegrator {
+ public:
+  explicit QuadratureIntegrator(const TransferFunction& tf, int points = 4);
+
+  // s0, s1: normalised scalars at the segment's front and back; length in world units.
+  SegmentLight integrate(double s0, double s1, double length) const;
+  int points() const { return points_; }
+
+ private:
+  SegmentLight piece(const Optical& front, const Optical& back, double length) const;
+
+  TransferFunction tf_;
+  std::vector<char> empty_piece_;  // E and κ zero on the whole piece: nothing to integrate
+  int points_;
+  double node_[8], weight_[8];     // Gauss–Legendre on [0,1]
+};
+
+}  // namespace zs

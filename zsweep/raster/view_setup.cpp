@@ -1,0 +1,134 @@
+#include "zsweep/raster/view_setup.hpp"
+
+#include <algorithm>
+#include <atomic>
+
+#include <tbb/parallel_for.h>
+
+#include "zsweep/raster/fixed_point.hpp"
+
+namespace zs {
+namespace {
+
+// The face opposite local vertex k, in an order whose normal points out of a positively
+// oriented tet.
+constexpr int kOutwardFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+// Plane v = va + vx·(x − xa) + vy·(y − ya) through three screen points carrying value v.
+struct PlaneFit {
+  double vx = 0, vy = 0;
+  bool ok = false;
+};
+PlaneFit fit_plane(const Vec3& a, const Vec3& b, const Vec3& c, double va, double vb, double vc) {
+  const double e1x = b.x - a.x, e1y = b.y - a.y, e2x = c.x - a.x, e2y = c.y - a.y;
+  const double det = e1x * e2y - e1y * e2x;
+  if (det == 0) return {};
+  const double d1 = vb - va, d2 = vc - va;
+  return {(d1 * e2y - d2 * e1y) / det, (e1x * d2 - e2x * d1) / det, true};
+}
+
+}  // namespace
+
+ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera& camera) {
+  const TetMesh& mesh = *scene.mesh;
+  ViewSetup vs;
+  vs.orthographic = camera.orthographic();
+  vs.screen.resize(mesh.vertex_count());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertex_count(), 8192), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) vs.screen[i] = camera.to_screen(mesh.points[i]);
+  });
+
+  const std::size_t nf = topo.face_count();
+  vs.faces.resize(nf);
+  vs.face_near.resize(nf);
+  vs.face_target.resize(nf);
+  const int W = camera.width(), H = camera.height();
+  std::atomic<std::size_t> empty{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 4096), [&](const auto& r) {
+    std::size_t local_empty = 0;
+    for (std::size_t f = r.begin(); f != r.end(); ++f) {
+      FaceSetup& fs = vs.faces[f];
+      std::array<VertexId, 3> v = topo.faces[f];
+      std::uint32_t flags = 0;
+      if (topo.is_boundary(static_cast<FaceId>(f))) {
+        // Order the vertices outward from the face's cell, so the snapped area's sign says
+        // whether the ray enters or leaves the mesh here.
+        const CellId c = topo.face_cells[f][0];
+        const Tet& t = mesh.tets[c];
+        int k = 0;
+        while (topo.cell_faces[c][k] != f) ++k;
+        const auto& o = kOutwardFace[k];
+        v = {t[o[0]], t[o[1]], t[o[2]]};
+        const double vol = signed_volume6(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
+        if (vol < 0) std::swap(v[1], v[2]);
+      }
+      const Vec3 a = vs.screen[v[0]], b = vs.screen[v[1]], c = vs.screen[v[2]];
+      vs.face_near[f] = static_cast<float>(std::max(0.0, std::min({a.z, b.z, c.z})));
+      std::int32_t X[3] = {snap(a.x), snap(b.x), snap(c.x)};
+      std::int32_t Y[3] = {snap(a.y), snap(b.y), snap(c.y)};
+      const std::int64_t ar = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
+      const bool off_screen = std::max({a.x, b.x, c.x}) < 0 || std::min({a.x, b.x, c.x}) > W ||
+                              std::max({a.y, b.y, c.y}) < 0 || std::min({a.y, b.y, c.y}) > H;
+      if (ar == 0 || off_screen) {
+        fs.tag = FaceSetup::kEmptyFace;
+        ++local_empty;
+        continue;
+      }
+      Vec3 pa = a, pb = b, pc = c;
+      if (ar < 0) {
+        std::swap(X[1], X[2]);
+        std::swap(Y[1], Y[2]);
+        std::swap(pb, pc);
+      }
+      // Screen-space outward normal of a world-positive ordering points into the cell (the
+      // world→screen map flips handedness), so a clockwise snapped triangle faces away.
+      if (flags == 0 && topo.is_boundary(static_cast<FaceId>(f))) flags = ar > 0 ? kBoundaryEnter : kBoundaryExit;
+      for (int i = 0; i < 3; ++i) {
+        fs.X[i] = X[i];
+        fs.Y[i] = Y[i];
+      }
+      const double sa = scene.range.normalise(mesh.scalars[v[0]]);
+      const double sb = scene.range.normalise(mesh.scalars[v[ar < 0 ? 2 : 1]]);
+      const double sc = scene.range.normalise(mesh.scalars[v[ar < 0 ? 1 : 2]]);
+      auto q_of = [&](const Vec3& p) { return vs.orthographic ? p.z : 1.0 / p.z; };
+      auto p_of = [&](const Vec3& p, double s) { return vs.orthographic ? s : s / p.z; };
+      const PlaneFit qf = fit_plane(pa, pb, pc, q_of(pa), q_of(pb), q_of(pc));
+      const PlaneFit pf = fit_plane(pa, pb, pc, p_of(pa, sa), p_of(pb, sb), p_of(pc, sc));
+      // The reference point is the snapped vertex 0: evaluate the true planes there.
+      const double xa = double(X[0]) / kSubpixel, ya = double(Y[0]) / kSubpixel;
+      fs.qx = static_cast<float>(qf.vx);
+      fs.qy = static_cast<float>(qf.vy);
+      fs.qa = static_cast<float>(q_of(pa) + qf.vx * (xa - pa.x) + qf.vy * (ya - pa.y));
+      fs.px = static_cast<float>(pf.vx);
+      fs.py = static_cast<float>(pf.vy);
+      fs.pa = static_cast<float>(p_of(pa, sa) + pf.vx * (xa - pa.x) + pf.vy * (ya - pa.y));
+      fs.tag = static_cast<std::uint32_t>(f) | flags;
+    }
+    empty += local_empty;
+  });
+  vs.empty_faces = empty.load();
+
+  // Target z: farthest vertex over each vertex's face use set, read at the face's leading
+  // (nearest, lowest id on ties) vertex.
+  std::vector<float> vertex_far(mesh.vertex_count(), 0.0f);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertex_count(), 4096), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      double far = vs.screen[v].z;
+      for (std::uint32_t f : topo.vertex_faces.row(v))
+        for (VertexId u : topo.faces[f]) far = std::max(far, vs.screen[u].z);
+      vertex_far[v] = static_cast<float>(far);
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 8192), [&](const auto& r) {
+    for (std::size_t f = r.begin(); f != r.end(); ++f) {
+      const auto& v = topo.faces[f];  // ascending ids: the first minimum wins ties
+      VertexId lead = v[0];
+      for (VertexId u : v)
+        if (vs.screen[u].z < vs.screen[lead].z) lead = u;
+      vs.face_target[f] = vertex_far[lead];
+    }
+  });
+  return vs;
+}
+
+}  // namespace zs

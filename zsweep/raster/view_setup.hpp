@@ -1,0 +1,45 @@
+// ViewSetup: everything per frame that depends only on the camera — screen-space vertices and,
+// for every unique face, its snapped triangle, depth and scalar planes and compositing flags.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "zsweep/mesh/mesh_topology.hpp"
+#include "zsweep/raster/camera.hpp"
+#include "zsweep/render/scene.hpp"
+
+namespace zs {
+
+// Entry flags: what compositing must know about the face an intersection came from.
+inline constexpr std::uint32_t kFaceIdMask = (1u << 30) - 1;
+inline constexpr std::uint32_t kBoundaryEnter = 1u << 30;  // boundary face, ray enters the mesh
+inline constexpr std::uint32_t kBoundaryExit = 1u << 31;   // boundary face, ray leaves the mesh
+
+// A face ready to rasterise. The planes give, at a pixel centre (px, py) in pixels,
+// q = qa + qx·(px − xa) + qy·(py − ya) and likewise p, where (xa, ya) is the snapped vertex 0.
+// Orthographic: q is depth and p the normalised scalar. Perspective: q = 1/depth, p = s/depth.
+struct FaceSetup {
+  std::int32_t X[3], Y[3];  // snapped, ordered so area2 > 0
+  float qa, qx, qy;
+  float pa, px, py;
+  std::uint32_t tag;        // face id | kBoundaryEnter / kBoundaryExit
+  bool empty() const { return tag == kEmptyFace; }
+  static constexpr std::uint32_t kEmptyFace = ~0u;  // zero snapped area or off-screen
+};
+
+struct ViewSetup {
+  std::vector<Vec3> screen;        // per vertex: (x, y, depth)
+  std::vector<FaceSetup> faces;    // per unique face
+  std::vector<float> face_near;    // per face: depth of its nearest vertex (sweep order key)
+  // per face: the paper's target z when the face's nearest vertex is swept, i.e. the depth
+  // of the farthest vertex of that vertex's face use set
+  std::vector<float> face_target;
+  std::size_t empty_faces = 0;
+  bool orthographic = true;
+};
+
+// Parallel over vertices and faces. Requires fewer than 2^30 faces.
+ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera& camera);
+
+}  // namespace zs

@@ -1,0 +1,46 @@
+// Frame: one rendered view — the image, one record per tile (where, who, when, how much)
+// and the frame totals. Collected per worker during the sweep and merged after it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "zsweep/image/image.hpp"
+#include "zsweep/raster/face_raster.hpp"
+#include "zsweep/sweep/tile_sweeper.hpp"
+
+namespace zs {
+
+struct TileRecord {
+  PixelRect rect;
+  int worker = 0;
+  double start_s = 0, end_s = 0;  // from the start of the sweep phase
+  double composite_s = 0;         // inside compositing passes
+  std::uint64_t candidate_faces = 0;  // after culling
+  SweepCounts counts;
+};
+
+struct FrameStats {
+  double setup_s = 0;      // view set-up (vertices and faces to screen)
+  double cull_s = 0;       // binning / octree queries done before the sweep
+  double sweep_s = 0;      // the scheduled tile sweeps, wall clock
+  double composite_s = 0;  // summed over tiles (inside sweep_s)
+  double total_s = 0;
+  SweepCounts counts;              // summed over tiles; peak_list_length is the max
+  std::size_t peak_live_nodes = 0; // summed over workers' peaks
+  std::size_t peak_list_bytes = 0;
+  std::size_t empty_faces = 0;     // zero snapped area or off screen
+  std::vector<double> worker_busy_s;
+  int threads = 1;
+};
+
+struct Frame {
+  Image image;
+  FrameStats stats;
+  std::vector<TileRecord> tiles;
+};
+
+// Ma's load imbalance 1 − t_avg / t_max over per-worker busy times (0 when perfectly even).
+double load_imbalance(const std::vector<double>& busy);
+
+}  // namespace zs

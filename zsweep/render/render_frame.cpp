@@ -1,0 +1,246 @@
+#include "zsweep/render/render_frame.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <variant>
+
+#include <tbb/parallel_sort.h>
+
+#include "zsweep/optics/quadrature_integrator.hpp"
+#include "zsweep/raster/view_setup.hpp"
+#include "zsweep/sweep/face_bins.hpp"
+#include "zsweep/sweep/tile_sweeper.hpp"
+
+namespace zs {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// Sort key: non-negative float depths order like their bit patterns; the id breaks ties.
+std::uint64_t depth_key(float depth, std::uint32_t id) {
+  return (std::uint64_t(std::bit_cast<std::uint32_t>(std::max(0.0f, depth))) << 32) | id;
+}
+
+// Everything one worker owns during a frame.
+template <bool Ortho, class Nodes>
+struct Worker {
+  Nodes nodes;
+  TileSweeper<Ortho, Nodes, QuadratureIntegrator> sweeper;
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> vertex_stamp;
+  std::vector<TileRecord> records;
+  double busy_s = 0;
+
+  Worker(const QuadratureIntegrator& integrator, const Camera& camera, std::size_t vertices)
+      : sweeper(nodes, integrator, camera), vertex_stamp(vertices, ~0u) {}
+};
+
+template <bool Ortho, class Nodes>
+struct FrameSweep {
+  const Scene& scene;
+  const MeshTopology& topo;
+  const Camera& camera;
+  const RenderOptions& options;
+  const ViewSetup& view;
+  const QuadratureIntegrator& integrator;
+  Frame& frame;
+
+  // Paper's target-z rule, or the periodic / end-only ablations, applied before each step.
+  template <class Sweeper>
+  void maybe_composite(Sweeper& sweeper, float z, float& target, std::uint64_t step, double& composite_s,
+                       float next_target) {
+    bool now = false;
+    switch (options.trigger.kind) {
+      case CompositeTrigger::Kind::TargetZ:
+        if (z > target) {
+          now = target != -std::numeric_limits<float>::infinity();
+          target = next_target;
+        }
+        break;
+      case CompositeTrigger::Kind::Every: now = step > 0 && step % options.trigger.period == 0; break;
+      case CompositeTrigger::Kind::End: break;
+    }
+    if (!now) return;
+    const auto t0 = Clock::now();
+    sweeper.composite_before(z);
+    composite_s += seconds_between(t0, Clock::now());
+  }
+
+  void run_tiled() {
+    const int W = camera.width(), H = camera.height();
+    const auto t_cull = Clock::now();
+    const std::vector<PixelRect> tiles = uniform_tiles(W, H, options.tiling.nx, options.tiling.ny);
+    const Csr bins = bin_faces(view, tiles, W, H);
+    frame.stats.cull_s = seconds_between(t_cull, Clock::now());
+
+    const int threads = std::max(1, options.threads);
+    std::vector<std::unique_ptr<Worker<Ortho, Nodes>>> workers;
+    for (int w = 0; w < threads; ++w)
+      workers.push_back(std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, scene.mesh->vertex_count()));
+
+    const auto t_sweep = Clock::now();
+    run_tiles(options.scheduler, threads, tiles.size(), [&](int w, std::size_t t) {
+      Worker<Ortho, Nodes>& me = *workers[w];
+      TileRecord rec;
+      rec.rect = tiles[t];
+      rec.worker = w;
+      const auto t0 = Clock::now();
+      rec.start_s = seconds_between(t_sweep, t0);
+      me.keys.clear();
+      for (std::uint32_t f : bins.row(t)) me.keys.push_back(depth_key(view.face_near[f], f));
+      std::sort(me.keys.begin(), me.keys.end());
+      rec.candidate_faces = me.keys.size();
+      me.sweeper.begin(tiles[t]);
+      float target = -std::numeric_limits<float>::infinity();
+      std::uint64_t vertices = 0, step = 0;
+      for (std::uint64_t key : me.keys) {
+        const auto f = static_cast<std::uint32_t>(key);
+        maybe_composite(me.sweeper, view.face_near[f], target, step++, rec.composite_s, view.face_target[f]);
+        for (VertexId v : topo.faces[f])
+          if (me.vertex_stamp[v] != t) {
+            me.vertex_stamp[v] = static_cast<std::uint32_t>(t);
+            ++vertices;
+          }
+        me.sweeper.project(view.faces[f]);
+      }
+      const auto tc = Clock::now();
+      me.sweeper.finish(frame.image);
+      rec.composite_s += seconds_between(tc, Clock::now());
+      rec.counts = me.sweeper.counts();
+      rec.counts.vertices_swept = vertices;
+      const auto t1 = Clock::now();
+      rec.end_s = seconds_between(t_sweep, t1);
+      me.busy_s += seconds_between(t0, t1);
+      me.records.push_back(rec);
+    });
+    frame.stats.sweep_s = seconds_between(t_sweep, Clock::now());
+    merge(workers);
+  }
+
+  void run_original() {
+    const TetMesh& mesh = *scene.mesh;
+    auto worker = std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, 0);
+    const auto t_sweep = Clock::now();
+    TileRecord rec;
+    rec.rect = {0, 0, camera.width(), camera.height()};
+    std::vector<std::uint64_t>& order = worker->keys;
+    order.resize(mesh.vertex_count());
+    for (std::uint32_t v = 0; v < order.size(); ++v) order[v] = depth_key(static_cast<float>(view.screen[v].z), v);
+    tbb::parallel_sort(order.begin(), order.end());
+    std::vector<bool> cell_done(mesh.cell_count(), false), face_done(topo.face_count(), false);
+    auto& sweeper = worker->sweeper;
+    sweeper.begin(rec.rect);
+    float target = -std::numeric_limits<float>::infinity();
+    std::uint64_t step = 0;
+    for (std::uint64_t key : order) {
+      const auto v = static_cast<VertexId>(key);
+      const float z = static_cast<float>(view.screen[v].z);
+      // The use set's farthest vertex: the target z if this vertex starts a new one.
+      float far = z;
+      for (std::uint32_t c : topo.vertex_cells.row(v))
+        for (VertexId u : mesh.tets[c]) far = std::max(far, static_cast<float>(view.screen[u].z));
+      maybe_composite(sweeper, z, target, step++, rec.composite_s, far);
+      for (std::uint32_t c : topo.vertex_cells.row(v)) {
+        if (cell_done[c]) continue;
+        cell_done[c] = true;
+        for (FaceId f : topo.cell_faces[c]) {
+          if (face_done[f]) continue;
+          face_done[f] = true;
+          if (!view.faces[f].empty()) sweeper.project(view.faces[f]);
+          else ++sweeper.counts().faces_projected;
+        }
+      }
+    }
+    const auto tc = Clock::now();
+    sweeper.finish(frame.image);
+    rec.composite_s += seconds_between(tc, Clock::now());
+    rec.counts = sweeper.counts();
+    rec.counts.vertices_swept = order.size();
+    rec.candidate_faces = topo.face_count();
+    rec.end_s = seconds_between(t_sweep, Clock::now());
+    worker->busy_s = rec.end_s;
+    worker->records.push_back(rec);
+    frame.stats.sweep_s = rec.end_s;
+    std::vector<std::unique_ptr<Worker<Ortho, Nodes>>> workers;
+    workers.push_back(std::move(worker));
+    merge(workers);
+  }
+
+  void merge(std::vector<std::unique_ptr<Worker<Ortho, Nodes>>>& workers) {
+    FrameStats& s = frame.stats;
+    s.threads = static_cast<int>(workers.size());
+    for (auto& w : workers) {
+      s.worker_busy_s.push_back(w->busy_s);
+      s.peak_live_nodes += w->nodes.count.peak;
+      for (TileRecord& r : w->records) {
+        SweepCounts& c = s.counts;
+        c.faces_projected += r.counts.faces_projected;
+        c.vertices_swept += r.counts.vertices_swept;
+        c.entries_inserted += r.counts.entries_inserted;
+        c.entries_composited += r.counts.entries_composited;
+        c.segments_integrated += r.counts.segments_integrated;
+        c.composite_passes += r.counts.composite_passes;
+        c.peak_list_length = std::max(c.peak_list_length, r.counts.peak_list_length);
+        s.composite_s += r.composite_s;
+        frame.tiles.push_back(r);
+      }
+#ifdef ZS_COUNT_INVARIANTS
+      assert(w->nodes.count.live == 0 && "every pixel-list node is freed by the end of the frame");
+#endif
+    }
+    s.peak_list_bytes = s.peak_live_nodes * sizeof(PixelNode);
+    std::sort(frame.tiles.begin(), frame.tiles.end(), [](const TileRecord& a, const TileRecord& b) {
+      return a.rect.y0 != b.rect.y0 ? a.rect.y0 < b.rect.y0 : a.rect.x0 < b.rect.x0;
+    });
+#ifdef ZS_COUNT_INVARIANTS
+    assert(s.counts.entries_inserted == s.counts.entries_composited && "every entry composited exactly once");
+#endif
+  }
+};
+
+template <bool Ortho>
+void sweep_with_nodes(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options,
+                      const ViewSetup& view, const QuadratureIntegrator& integrator, Frame& frame) {
+  // One dispatch per frame: each allocator policy gets its own instantiation of the sweep.
+  std::visit(
+      [&](auto proto) {
+        using Nodes = decltype(proto);
+        FrameSweep<Ortho, Nodes> sweep{scene, topo, camera, options, view, integrator, frame};
+        if (options.algorithm == Algorithm::Original) sweep.run_original();
+        else sweep.run_tiled();
+      },
+      make_node_allocator(options.allocator));
+}
+
+}  // namespace
+
+double load_imbalance(const std::vector<double>& busy) {
+  if (busy.empty()) return 0;
+  double sum = 0, most = 0;
+  for (double b : busy) {
+    sum += b;
+    most = std::max(most, b);
+  }
+  return most > 0 ? 1.0 - (sum / busy.size()) / most : 0.0;
+}
+
+Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options) {
+  const auto t0 = Clock::now();
+  Frame frame;
+  frame.image = Image(camera.width(), camera.height());
+  const ViewSetup view = make_view_setup(scene, topo, camera);
+  frame.stats.setup_s = seconds_between(t0, Clock::now());
+  frame.stats.empty_faces = view.empty_faces;
+  const QuadratureIntegrator integrator(scene.tf, options.quadrature_points);
+  if (camera.orthographic()) sweep_with_nodes<true>(scene, topo, camera, options, view, integrator, frame);
+  else sweep_with_nodes<false>(scene, topo, camera, options, view, integrator, frame);
+  frame.stats.total_s = seconds_between(t0, Clock::now());
+  return frame;
+}
+
+}  // namespace zs

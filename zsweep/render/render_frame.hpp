@@ -1,0 +1,15 @@
+// render_frame: one sweep render of a scene — view set-up, culling, the scheduled tile sweeps
+// and the merged statistics. Policies are dispatched here once per frame, never inside loops.
+#pragma once
+
+#include "zsweep/mesh/mesh_topology.hpp"
+#include "zsweep/raster/camera.hpp"
+#include "zsweep/render/frame.hpp"
+#include "zsweep/render/render_options.hpp"
+#include "zsweep/render/scene.hpp"
+
+namespace zs {
+
+Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options);
+
+}  // namespace zs

@@ -1,0 +1,33 @@
+// RenderOptions: every run-time choice of a sweep render, by family, with the parsers that
+// turn user-facing names into them (each parser's error lists the valid names).
+#pragma once
+
+#include <string>
+
+#include "zsweep/policy/node_allocator.hpp"
+#include "zsweep/policy/scheduler.hpp"
+#include "zsweep/policy/tiling.hpp"
+#include "zsweep/sweep/composite_trigger.hpp"
+
+namespace zs {
+
+enum class Algorithm { Original, Tiled };
+enum class Culling { Bins, Octree };
+
+Algorithm parse_algorithm(const std::string& name);  // "original", "tiled"
+Culling parse_culling(const std::string& name);      // "bins", "octree"
+std::string algorithm_name(Algorithm);
+std::string culling_name(Culling);
+
+struct RenderOptions {
+  Algorithm algorithm = Algorithm::Tiled;
+  Culling culling = Culling::Bins;
+  TilingSpec tiling;  // ignored by `original`, which sweeps the whole screen
+  SchedulerKind scheduler = SchedulerKind::Dynamic;
+  int threads = 1;
+  AllocatorKind allocator = AllocatorKind::Pool;
+  CompositeTrigger trigger;
+  int quadrature_points = 4;
+};
+
+}  // namespace zs

@@ -1,0 +1,158 @@
+// TileSweeper: the per-worker state of one sweep over one screen rectangle — the pixel lists,
+// the per-pixel accumulators, projection of faces into the lists, and compositing up to a depth.
+#pragma once
+
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "zsweep/image/image.hpp"
+#include "zsweep/optics/optical_model.hpp"
+#include "zsweep/raster/camera.hpp"
+#include "zsweep/raster/face_raster.hpp"
+#include "zsweep/sweep/pixel_node.hpp"
+
+namespace zs {
+
+// Counts for one sweep, reported per tile and summed per frame.
+struct SweepCounts {
+  std::uint64_t faces_projected = 0;
+  std::uint64_t vertices_swept = 0;
+  std::uint64_t entries_inserted = 0;
+  std::uint64_t entries_composited = 0;
+  std::uint64_t segments_integrated = 0;
+  std::uint64_t composite_passes = 0;
+  std::uint32_t peak_list_length = 0;
+};
+
+template <bool Orthographic, class Nodes, class Integrator>
+class TileSweeper {
+ public:
+  TileSweeper(Nodes& nodes, const Integrator& integrator, const Camera& camera)
+      : nodes_(nodes), integrator_(integrator), camera_(camera) {}
+
+  void begin(const PixelRect& rect) {
+    rect_ = rect;
+    const std::size_t n = static_cast<std::size_t>(rect.area());
+    head_.assign(n, nullptr);
+    light_.assign(n * 4, 0.0f);
+    for (std::size_t i = 0; i < n; ++i) light_[i * 4 + 3] = 1.0f;  // transmittance
+    inside_.assign(n, 0);
+    length_.assign(n, 0);
+    queued_.assign(n, 0);
+    touched_.clear();
+    counts_ = {};
+  }
+
+  void project(const FaceSetup& face) {
+    ++counts_.faces_projected;
+    rasterize_face(face, rect_, [&](int x, int y) {
+      const FaceSample fs = sample_face<Orthographic>(face, x, y);
+      insert(static_cast<std::size_t>(y - rect_.y0) * rect_.width() + (x - rect_.x0), fs, face.tag);
+    });
+  }
+
+  // Composites every segment whose back entry lies strictly nearer than `depth`: no face
+  // still unprojected can put an entry there.
+  void composite_before(float depth) {
+    ++counts_.composite_passes;
+    std::size_t keep = 0;
+    for (std::size_t i = 0; i < touched_.size(); ++i) {
+      const std::uint32_t p = touched_[i];
+      composite_pixel(p, depth);
+      if (length_[p] >= 2) touched_[keep++] = p;
+      else queued_[p] = 0;
+    }
+    touched_.resize(keep);
+  }
+
+  // Composites everything left and writes the rectangle's pixels into `image`.
+  void finish(Image& image) {
+    composite_before(std::numeric_limits<float>::infinity());
+    const int w = rect_.width();
+    for (int y = rect_.y0; y < rect_.y1; ++y)
+      for (int x = rect_.x0; x < rect_.x1; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y - rect_.y0) * w + (x - rect_.x0);
+        if (PixelNode* last = head_[p]) {  // the final exit: nothing behind it
+          ++counts_.entries_composited;
+          nodes_.release(last);
+          head_[p] = nullptr;
+          length_[p] = 0;
+        }
+        float* out = image.pixel(x, y);
+        out[0] = light_[p * 4 + 0];
+        out[1] = light_[p * 4 + 1];
+        out[2] = light_[p * 4 + 2];
+        out[3] = 1.0f - light_[p * 4 + 3];
+      }
+    nodes_.end_tile();
+  }
+
+  SweepCounts& counts() { return counts_; }
+
+ private:
+  void insert(std::size_t p, const FaceSample& fs, std::uint32_t tag) {
+    PixelNode* n = nodes_.allocate();
+    n->depth = fs.depth;
+    n->scalar = fs.scalar;
+    n->tag = tag;
+    PixelNode** link = &head_[p];
+    while (*link && entry_before((*link)->depth, (*link)->tag, fs.depth, tag)) link = &(*link)->next;
+    n->next = *link;
+    *link = n;
+    ++counts_.entries_inserted;
+    if (++length_[p] > counts_.peak_list_length) counts_.peak_list_length = length_[p];
+    if (length_[p] >= 2 && !queued_[p]) {
+      queued_[p] = 1;
+      touched_.push_back(static_cast<std::uint32_t>(p));
+    }
+  }
+
+  void composite_pixel(std::size_t p, float depth) {
+    PixelNode* node = head_[p];
+    if (!node) return;
+    float* light = &light_[p * 4];
+    double length_scale = 1.0;
+    if constexpr (!Orthographic) {
+      const int x = rect_.x0 + static_cast<int>(p % rect_.width());
+      const int y = rect_.y0 + static_cast<int>(p / rect_.width());
+      length_scale = camera_.length_per_depth(x + 0.5, y + 0.5);
+    }
+    while (node->next && node->next->depth < depth) {
+      PixelNode* back = node->next;
+      if (node->tag & kBoundaryEnter) ++inside_[p];
+      if (node->tag & kBoundaryExit) --inside_[p];
+      if (inside_[p] > 0) {
+        const double len = (double(back->depth) - double(node->depth)) * length_scale;
+        const SegmentLight s = integrator_.integrate(node->scalar, back->scalar, len);
+        const float t = light[3];
+        light[0] += t * static_cast<float>(s.r);
+        light[1] += t * static_cast<float>(s.g);
+        light[2] += t * static_cast<float>(s.b);
+        light[3] = t * static_cast<float>(s.transmittance);
+        ++counts_.segments_integrated;
+      }
+      ++counts_.entries_composited;
+      nodes_.release(node);
+      --length_[p];
+      node = back;
+    }
+    head_[p] = node;
+  }
+
+  Nodes& nodes_;
+  const Integrator& integrator_;
+  const Camera& camera_;
+  PixelRect rect_;
+  std::vector<PixelNode*> head_;
+  std::vector<float> light_;          // r, g, b, transmittance per pixel
+  std::vector<std::int16_t> inside_;  // boundary crossings so far: > 0 means inside the mesh
+  std::vector<std::uint32_t> length_;
+  std::vector<std::uint8_t> queued_;
+  std::vector<std::uint32_t> touched_;  // pixels holding ≥ 2 entries, in first-touch order
+  SweepCounts counts_;
+};
+
+}  // namespace zs
