@@ -2,6 +2,7 @@
 // `dynamic` (a shared atomic tile counter, as in the paper), `work-stealing` (oneTBB).
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <string>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -26,6 +28,11 @@ template <class Sweep>
 void run_tiles(SchedulerKind kind, int threads, std::size_t tiles, Sweep&& sweep) {
   threads = threads < 1 ? 1 : threads;
   if (kind == SchedulerKind::WorkStealing) {
+    // TBB caps its pool at the core count; an explicit larger thread count must still get
+    // that many workers, so lift the cap for the duration of this run only.
+    tbb::global_control allow(tbb::global_control::max_allowed_parallelism,
+                              std::max<std::size_t>(threads, tbb::global_control::active_value(
+                                                                 tbb::global_control::max_allowed_parallelism)));
     tbb::task_arena arena(threads);
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1),

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <memory>
 #include <variant>
 
@@ -33,11 +34,12 @@ struct Worker {
   TileSweeper<Ortho, Nodes, QuadratureIntegrator> sweeper;
   std::vector<std::uint64_t> keys;
   std::vector<std::uint32_t> vertex_stamp;
+  std::vector<std::uint32_t> face_stamp;  // octree culling: faces already taken for this tile
   std::vector<TileRecord> records;
   double busy_s = 0;
 
-  Worker(const QuadratureIntegrator& integrator, const Camera& camera, std::size_t vertices)
-      : sweeper(nodes, integrator, camera), vertex_stamp(vertices, ~0u) {}
+  Worker(const QuadratureIntegrator& integrator, const Camera& camera, std::size_t vertices, std::size_t faces)
+      : sweeper(nodes, integrator, camera), vertex_stamp(vertices, ~0u), face_stamp(faces, ~0u) {}
 };
 
 template <bool Ortho, class Nodes>
@@ -48,6 +50,7 @@ struct FrameSweep {
   const RenderOptions& options;
   const ViewSetup& view;
   const QuadratureIntegrator& integrator;
+  const FaceOctree* octree;
   Frame& frame;
 
   // Paper's target-z rule, or the periodic / end-only ablations, applied before each step.
@@ -75,13 +78,16 @@ struct FrameSweep {
     const int W = camera.width(), H = camera.height();
     const auto t_cull = Clock::now();
     const std::vector<PixelRect> tiles = uniform_tiles(W, H, options.tiling.nx, options.tiling.ny);
-    const Csr bins = bin_faces(view, tiles, W, H);
+    const bool use_octree = options.culling == Culling::Octree;
+    const Csr bins = use_octree ? Csr{} : bin_faces(view, tiles, W, H);
+    const std::vector<PixelRect> leaf_rects = use_octree ? project_leaves(*octree, camera) : std::vector<PixelRect>{};
     frame.stats.cull_s = seconds_between(t_cull, Clock::now());
 
     const int threads = std::max(1, options.threads);
     std::vector<std::unique_ptr<Worker<Ortho, Nodes>>> workers;
     for (int w = 0; w < threads; ++w)
-      workers.push_back(std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, scene.mesh->vertex_count()));
+      workers.push_back(std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, scene.mesh->vertex_count(),
+                                                               use_octree ? topo.face_count() : 0));
 
     const auto t_sweep = Clock::now();
     run_tiles(options.scheduler, threads, tiles.size(), [&](int w, std::size_t t) {
@@ -92,7 +98,23 @@ struct FrameSweep {
       const auto t0 = Clock::now();
       rec.start_s = seconds_between(t_sweep, t0);
       me.keys.clear();
-      for (std::uint32_t f : bins.row(t)) me.keys.push_back(depth_key(view.face_near[f], f));
+      if (use_octree) {
+        // The leaves whose projection meets the tile's shaft, then each of their faces once,
+        // kept when its own snapped bounds meet the tile.
+        const PixelRect& tile = tiles[t];
+        for (std::size_t l = 0; l < leaf_rects.size(); ++l) {
+          const PixelRect& r = leaf_rects[l];
+          if (r.x1 <= tile.x0 || r.x0 >= tile.x1 || r.y1 <= tile.y0 || r.y0 >= tile.y1) continue;
+          for (std::uint32_t f : octree->leaf_faces.row(l)) {
+            if (me.face_stamp[f] == t) continue;
+            me.face_stamp[f] = static_cast<std::uint32_t>(t);
+            if (!view.faces[f].empty() && !face_pixel_bounds(view.faces[f], tile).empty())
+              me.keys.push_back(depth_key(view.face_near[f], f));
+          }
+        }
+      } else {
+        for (std::uint32_t f : bins.row(t)) me.keys.push_back(depth_key(view.face_near[f], f));
+      }
       std::sort(me.keys.begin(), me.keys.end());
       rec.candidate_faces = me.keys.size();
       me.sweeper.begin(tiles[t]);
@@ -124,7 +146,7 @@ struct FrameSweep {
 
   void run_original() {
     const TetMesh& mesh = *scene.mesh;
-    auto worker = std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, 0);
+    auto worker = std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, 0, 0);
     const auto t_sweep = Clock::now();
     TileRecord rec;
     rec.rect = {0, 0, camera.width(), camera.height()};
@@ -205,12 +227,13 @@ struct FrameSweep {
 
 template <bool Ortho>
 void sweep_with_nodes(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options,
-                      const ViewSetup& view, const QuadratureIntegrator& integrator, Frame& frame) {
+                      const ViewSetup& view, const QuadratureIntegrator& integrator, const FaceOctree* octree,
+                      Frame& frame) {
   // One dispatch per frame: each allocator policy gets its own instantiation of the sweep.
   std::visit(
       [&](auto proto) {
         using Nodes = decltype(proto);
-        FrameSweep<Ortho, Nodes> sweep{scene, topo, camera, options, view, integrator, frame};
+        FrameSweep<Ortho, Nodes> sweep{scene, topo, camera, options, view, integrator, octree, frame};
         if (options.algorithm == Algorithm::Original) sweep.run_original();
         else sweep.run_tiled();
       },
@@ -229,7 +252,10 @@ double load_imbalance(const std::vector<double>& busy) {
   return most > 0 ? 1.0 - (sum / busy.size()) / most : 0.0;
 }
 
-Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options) {
+Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options,
+                   const FaceOctree* octree) {
+  if (options.algorithm == Algorithm::Tiled && options.culling == Culling::Octree && !octree)
+    throw std::invalid_argument("octree culling needs the mesh's FaceOctree (build_face_octree)");
   const auto t0 = Clock::now();
   Frame frame;
   frame.image = Image(camera.width(), camera.height());
@@ -237,8 +263,8 @@ Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& c
   frame.stats.setup_s = seconds_between(t0, Clock::now());
   frame.stats.empty_faces = view.empty_faces;
   const QuadratureIntegrator integrator(scene.tf, options.quadrature_points);
-  if (camera.orthographic()) sweep_with_nodes<true>(scene, topo, camera, options, view, integrator, frame);
-  else sweep_with_nodes<false>(scene, topo, camera, options, view, integrator, frame);
+  if (camera.orthographic()) sweep_with_nodes<true>(scene, topo, camera, options, view, integrator, octree, frame);
+  else sweep_with_nodes<false>(scene, topo, camera, options, view, integrator, octree, frame);
   frame.stats.total_s = seconds_between(t0, Clock::now());
   return frame;
 }

@@ -7,9 +7,12 @@
 #include "zsweep/render/frame.hpp"
 #include "zsweep/render/render_options.hpp"
 #include "zsweep/render/scene.hpp"
+#include "zsweep/sweep/face_octree.hpp"
 
 namespace zs {
 
-Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options);
+// `octree` is the mesh's view-independent culling structure, required for Culling::Octree.
+Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options,
+                   const FaceOctree* octree = nullptr);
 
 }  // namespace zs

@@ -1,0 +1,86 @@
+// `zsweep render`: one view with the ZSWEEP sweep, its statistics, and optionally its error
+// against the reference renderer.
+#include <algorithm>
+#include <cstdio>
+
+#include "datasets/image_io.hpp"
+#include "zsweep/cli/commands.hpp"
+#include "zsweep/cli/frame_json.hpp"
+#include "zsweep/cli/scene_args.hpp"
+#include "zsweep/mesh/mesh_topology.hpp"
+#include "zsweep/reference/reference_renderer.hpp"
+#include "zsweep/render/render_frame.hpp"
+
+namespace zs::cli {
+
+int cmd_render(int argc, char** argv) {
+  Args args("render", "Render one view with ZSWEEP. Prints the frame totals as JSON; --stats adds per-tile records.");
+  declare_scene_args(args);
+  args.option("out", "FILE", "output image, .png or .pfm")
+      .option("stats", "FILE", "write frame totals and per-tile statistics as JSON")
+      .option("algorithm", "A", "original|tiled", "tiled")
+      .option("culling", "C", "bins (screen bins per frame)", "bins")
+      .option("tiling", "T", "XxY (e.g. 16x16, 1x1)", "16x16")
+      .option("scheduler", "S", "static|dynamic|work-stealing", "dynamic")
+      .option("threads", "N", "worker threads", "1")
+      .option("allocator", "A", "pixel-list nodes: heap|pool|arena|tbb", "pool")
+      .option("composite", "WHEN", "compositing trigger: target-z|every:N|end", "target-z")
+      .option("quadrature", "N", "Gauss-Legendre points per segment piece", "4")
+      .option("repeat", "N", "render N times and report the median frame time", "1")
+      .flag("check-reference", "also render the reference and report the image error against it");
+  if (!args.parse(argc, argv)) return 0;
+  RenderOptions o;
+  o.algorithm = parse_algorithm(args.str("algorithm"));
+  o.culling = parse_culling(args.str("culling"));
+  if (o.culling == Culling::Octree) throw UsageError("zsweep render: --culling octree is not implemented yet; use bins");
+  o.tiling = TilingSpec::parse(args.str("tiling"));
+  if (o.tiling.kind == TilingSpec::Kind::Adaptive)
+    throw UsageError("zsweep render: --tiling adaptive is not implemented yet; use XxY");
+  o.scheduler = parse_scheduler(args.str("scheduler"));
+  o.threads = static_cast<int>(args.integer("threads", 1, 1024));
+  o.allocator = parse_allocator(args.str("allocator"));
+  o.trigger = CompositeTrigger::parse(args.str("composite"));
+  o.quadrature_points = static_cast<int>(args.integer("quadrature", 1, 8));
+  const int repeat = static_cast<int>(args.integer("repeat", 1, 1000));
+
+  const SceneSetup s = load_scene(args);
+  const MeshCheck check = check_mesh(s.dataset->mesh);
+  if (!check.ok()) throw std::runtime_error(s.dataset->source + ": " + check.error);
+  const MeshTopology topo = build_topology(s.dataset->mesh);
+  Frame frame;
+  std::vector<double> times;
+  for (int r = 0; r < repeat; ++r) {
+    frame = render_frame(s.scene, topo, s.camera, o);
+    times.push_back(frame.stats.total_s);
+    if (repeat > 1) std::fprintf(stderr, "\rrender: %d/%d", r + 1, repeat);
+  }
+  if (repeat > 1) std::fputc('\n', stderr);
+  std::sort(times.begin(), times.end());
+  if (args.has("out")) write_image(args.str("out"), frame.image);
+
+  nlohmann::json j = s.describe();
+  j["options"] = options_json(o);
+  j["frame"] = frame_totals_json(frame.stats);
+  j["median_total_s"] = times[times.size() / 2];
+  j["image_hash"] = image_hash(frame.image);
+  if (args.flag_set("check-reference")) {
+    const Image ref = render_reference(s.scene, s.camera);
+    const ImageDiff d = compare_images(frame.image, ref);
+    j["error_vs_reference"] = {{"reference", "render_reference (long double adaptive Gauss-Kronrod, rel 1e-10)"},
+                               {"max_abs", d.max_abs},
+                               {"rmse", d.rmse},
+                               {"psnr", std::isfinite(d.psnr) ? nlohmann::json(d.psnr) : nlohmann::json("inf")},
+                               {"pixels_over_1_255", d.pixels_over_1_255},
+                               {"non_finite", d.non_finite}};
+  }
+  if (args.has("stats")) {
+    nlohmann::json full = j;
+    full["tiles"] = tiles_json(frame.tiles);
+    write_json(args.str("stats"), full);
+  }
+  if (args.has("out")) j["out"] = args.str("out");
+  std::printf("%s\n", j.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace zs::cli

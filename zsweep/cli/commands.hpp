@@ -1,0 +1,12 @@
+// The `zsweep` subcommands. Each parses its own flags and returns the process exit code:
+// 0 success, 1 bad input or failure (message on stderr), 2 usage error.
+#pragma once
+
+namespace zs::cli {
+
+int cmd_info(int argc, char** argv);
+int cmd_reference(int argc, char** argv);
+int cmd_render(int argc, char** argv);
+int cmd_compare(int argc, char** argv);
+
+}  // namespace zs::cli
