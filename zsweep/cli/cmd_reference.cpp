@@ -34,7 +34,7 @@ int cmd_reference(int argc, char** argv) {
   ReferenceStats stats;
   const Image img = render_reference(s.scene, s.camera, ro, &stats);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_image(args.str("out"), img);
+  write_output_image(args.str("out"), img);
   nlohmann::json j = s.describe();
   j["out"] = args.str("out");
   j["seconds"] = secs;

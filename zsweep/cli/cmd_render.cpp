@@ -56,7 +56,7 @@ int cmd_render(int argc, char** argv) {
   }
   if (repeat > 1) std::fputc('\n', stderr);
   std::sort(times.begin(), times.end());
-  if (args.has("out")) write_image(args.str("out"), frame.image);
+  if (args.has("out")) write_output_image(args.str("out"), frame.image);
 
   nlohmann::json j = s.describe();
   j["options"] = options_json(o);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "datasets/file_bytes.hpp"
+#include "datasets/image_io.hpp"
 #include "datasets/transfer_function_io.hpp"
 
 namespace zs::cli {
@@ -93,6 +94,12 @@ nlohmann::json SceneSetup::describe() const {
           {"camera", {{"width", c.width}, {"height", c.height}, {"rot_y_deg", c.rot_y_deg}, {"rot_x_deg", c.rot_x_deg},
                       {"zoom", c.zoom}, {"projection", c.projection == Projection::Orthographic ? "orthographic" : "perspective"},
                       {"fov_y_deg", c.fov_y_deg}}}};
+}
+
+void write_output_image(const std::string& path, const Image& image) {
+  const bool png = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".png") == 0 || path.compare(path.size() - 4, 4, ".PNG") == 0);
+  if (png) write_png(path, image, PngAlpha::Opaque);
+  else write_image(path, image);
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomically(path, j.dump(2) + "\n"); }

@@ -9,6 +9,7 @@
 
 #include "datasets/registry.hpp"
 #include "zsweep/cli/args.hpp"
+#include "zsweep/image/image.hpp"
 #include "zsweep/raster/camera.hpp"
 #include "zsweep/render/scene.hpp"
 
@@ -28,6 +29,10 @@ struct SceneSetup {
 };
 
 SceneSetup load_scene(const Args& args);
+
+// Writes an output image by extension: PNG opaque over the black background (what a viewer
+// should show), or PFM floats with α beside it.
+void write_output_image(const std::string& path, const Image& image);
 
 // Writes JSON atomically (never a partial file), pretty-printed.
 void write_json(const std::string& path, const nlohmann::json& j);
