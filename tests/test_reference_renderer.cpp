@@ -35,36 +35,31 @@ TEST_CASE("reference: a homogeneous cube seen face-on is E/kappa(1-exp(-kappa L)
   CameraSpec spec;
   spec.width = spec.height = 40;
   const Camera camera(spec, scene.bounds);
-  const Image img = render_reference(scene, camera);
-  const double want = E / kappa * -std::expm1(-kappa * 2.0);
+  std::vector<double> exact;
+  ReferenceOptions opt;
+  opt.rgba_double = &exact;
+  const Image img = render_reference(scene, camera, opt);
+  const double want_r = E / kappa * -std::expm1(-kappa * 2.0);
+  const double want_a = -std::expm1(-kappa * 2.0);
   int inside = 0;
   for (int y = 0; y < 40; ++y)
     for (int x = 0; x < 40; ++x) {
       const Vec3 w = camera.from_screen({x + 0.5, y + 0.5, 1.0});
       const bool in = std::fabs(w.x) < 1 && std::fabs(w.y) < 1;
+      const double* d = &exact[(static_cast<std::size_t>(y) * 40 + x) * 4];
       INFO("pixel " << x << "," << y);
-      // The image is float: 1e-9 relative is checked on the double result via the red/green
-      // ratio too, but each float channel can only hold ~6e-8 relative.
-      REQUIRE(img.pixel(x, y)[0] == Approx(in ? want : 0.0).epsilon(1e-7).margin(1e-12));
-      REQUIRE(img.pixel(x, y)[3] == Approx(in ? -std::expm1(-kappa * 2.0) : 0.0).epsilon(1e-7).margin(1e-12));
-      inside += in;
+      if (in) {
+        REQUIRE(std::fabs(d[0] - want_r) <= 1e-9 * want_r);
+        REQUIRE(std::fabs(d[1] - 0.5 * want_r) <= 1e-9 * 0.5 * want_r);
+        REQUIRE(std::fabs(d[3] - want_a) <= 1e-9 * want_a);
+        REQUIRE(img.pixel(x, y)[0] == static_cast<float>(d[0]));
+        ++inside;
+      } else {
+        REQUIRE(d[0] == 0.0);
+        REQUIRE(d[3] == 0.0);
+      }
     }
   REQUIRE(inside > 100);
-}
-
-TEST_CASE("reference: segment light of a homogeneous cube is exact in double", "[reference]") {
-  // The float image cannot show 1e-9; the double result can: one pixel, through RayLight.
-  const TetMesh cube = generate_cube(2, 2.0);
-  const double E = 0.8, kappa = 2.5;
-  const Scene scene = make_scene(cube, constant_tf(E, kappa), LengthUnit::World);
-  CameraSpec spec;
-  spec.width = spec.height = 1;  // one ray through the centre
-  const Camera camera(spec, scene.bounds);
-  ReferenceStats stats;
-  const Image img = render_reference(scene, camera, {}, &stats);
-  REQUIRE(stats.segments >= 2);
-  const double want = E / kappa * -std::expm1(-kappa * 2.0);
-  REQUIRE(std::fabs(img.pixel(0, 0)[0] - want) / want < 1e-7);  // float storage bound
 }
 
 TEST_CASE("reference: rays through vertices, along edges and inside shared faces see the full chord", "[reference]") {

@@ -79,6 +79,7 @@ Image render_reference(const Scene& scene, const Camera& camera, const Reference
   const TetMesh& mesh = *scene.mesh;
   const int W = camera.width(), H = camera.height();
   Image image(W, H);
+  if (options.rgba_double) options.rgba_double->assign(static_cast<std::size_t>(W) * H * 4, 0.0);
 
   std::vector<Vec3> view(mesh.vertex_count());
   std::vector<Vec3> screen(mesh.vertex_count());
@@ -175,6 +176,13 @@ Image render_reference(const Scene& scene, const Camera& camera, const Reference
         px[1] = static_cast<float>(light.g);
         px[2] = static_cast<float>(light.b);
         px[3] = static_cast<float>(light.alpha());
+        if (options.rgba_double) {
+          double* d = options.rgba_double->data() + (static_cast<std::size_t>(y) * W + x) * 4;
+          d[0] = light.r;
+          d[1] = light.g;
+          d[2] = light.b;
+          d[3] = light.alpha();
+        }
       }
     segments += seg;
     overlaps += ovl;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "zsweep/image/image.hpp"
 #include "zsweep/raster/camera.hpp"
@@ -16,6 +17,9 @@ struct ReferenceOptions {
   int threads = 0;         // 0: all cores
   // Called between bands of rows with the fraction done; not on any per-pixel path.
   std::function<void(double)> progress;
+  // When set, receives the unrounded double RGBA per pixel (row-major, 4 per pixel): the
+  // float image cannot show errors below ~6e-8 relative.
+  std::vector<double>* rgba_double = nullptr;
 };
 
 struct ReferenceStats {
