@@ -2,6 +2,7 @@
 // optical depth exact (τ is quadratic on each piece) and ∫E·e^{−τ} by N-point Gauss–Legendre.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "zsweep/optics/optical_model.hpp"
@@ -18,12 +19,21 @@ class QuadratureIntegrator {
   int points() const { return points_; }
 
  private:
-  SegmentLight piece(const Optical& front, const Optical& back, double length) const;
+  // One linear piece of the transfer function: value(s) = base + slope·(s − s_lo).
+  struct Piece {
+    double s_lo, s_hi;
+    Optical base, slope;
+    bool empty;  // E and κ zero throughout: nothing to integrate
+  };
+  std::size_t piece_of(double s) const;
+  Optical value(std::size_t piece, double s) const;
+  SegmentLight integrate_piece(const Optical& front, const Optical& back, double length) const;
 
-  TransferFunction tf_;
-  std::vector<char> empty_piece_;  // E and κ zero on the whole piece: nothing to integrate
+  std::vector<Piece> pieces_;
+  std::vector<std::uint32_t> bin_piece_;  // piece holding the start of each of kBins bins of [0,1]
+  static constexpr int kBins = 1024;
   int points_;
-  double node_[8], weight_[8];     // Gauss–Legendre on [0,1]
+  double node_[8], weight_[8];  // Gauss–Legendre on [0,1]
 };
 
 }  // namespace zs
