@@ -31,6 +31,16 @@ inline bool parse_at(const char* p, const char* end, T& value, const char*& stop
   return r.ec == std::errc() && (r.ptr == end || is_space(*r.ptr));
 }
 
+// The fast path: a number starting right at `pos`, consumed when it parses.
+template <class T>
+bool parse_here(std::string_view text, std::size_t& pos, T& value) {
+  const char* stop = nullptr;
+  std::errc ec{};
+  if (!parse_at(text.data() + pos, text.data() + text.size(), value, stop, ec)) return false;
+  pos = static_cast<std::size_t>(stop - text.data());
+  return true;
+}
+
 }  // namespace
 
 std::string quote_token(std::string_view tok) {
@@ -124,12 +134,7 @@ std::int64_t TextScanner::int_in_line(const char* expected) {
   skip_inline_space();
   if (pos_ < text_.size() && text_[pos_] != '\n') {
     std::int64_t v = 0;
-    const char* stop = nullptr;
-    std::errc ec{};
-    if (parse_at(text_.data() + pos_, text_.data() + text_.size(), v, stop, ec)) {
-      pos_ = static_cast<std::size_t>(stop - text_.data());
-      return v;
-    }
+    if (parse_here(text_, pos_, v)) return v;
   }
   return parse_int(token_in_line(expected), expected);
 }
@@ -138,12 +143,7 @@ double TextScanner::double_in_line(const char* expected) {
   skip_inline_space();
   if (pos_ < text_.size() && text_[pos_] != '\n') {
     double v = 0;
-    const char* stop = nullptr;
-    std::errc ec{};
-    if (parse_at(text_.data() + pos_, text_.data() + text_.size(), v, stop, ec)) {
-      pos_ = static_cast<std::size_t>(stop - text_.data());
-      return v;
-    }
+    if (parse_here(text_, pos_, v)) return v;
   }
   return parse_double(token_in_line(expected), expected);
 }
@@ -156,12 +156,7 @@ std::string_view TextScanner::token(const char* expected) {
 std::int64_t TextScanner::next_int(const char* expected) {
   if (next_line()) {
     std::int64_t v = 0;
-    const char* stop = nullptr;
-    std::errc ec{};
-    if (parse_at(text_.data() + pos_, text_.data() + text_.size(), v, stop, ec)) {
-      pos_ = static_cast<std::size_t>(stop - text_.data());
-      return v;
-    }
+    if (parse_here(text_, pos_, v)) return v;
   }
   return parse_int(token(expected), expected);
 }
@@ -169,12 +164,7 @@ std::int64_t TextScanner::next_int(const char* expected) {
 double TextScanner::next_double(const char* expected) {
   if (next_line()) {
     double v = 0;
-    const char* stop = nullptr;
-    std::errc ec{};
-    if (parse_at(text_.data() + pos_, text_.data() + text_.size(), v, stop, ec)) {
-      pos_ = static_cast<std::size_t>(stop - text_.data());
-      return v;
-    }
+    if (parse_here(text_, pos_, v)) return v;
   }
   return parse_double(token(expected), expected);
 }
