@@ -2,6 +2,7 @@
 // against the reference renderer.
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
 #include "datasets/image_io.hpp"
 #include "zsweep/cli/commands.hpp"
@@ -19,7 +20,7 @@ int cmd_render(int argc, char** argv) {
   args.option("out", "FILE", "output image, .png or .pfm")
       .option("stats", "FILE", "write frame totals and per-tile statistics as JSON")
       .option("algorithm", "A", "original|tiled", "tiled")
-      .option("culling", "C", "bins (screen bins per frame)", "bins")
+      .option("culling", "C", "tiled culling: bins (screen bins per frame) or octree (view-independent face octree)", "bins")
       .option("tiling", "T", "XxY (e.g. 16x16, 1x1)", "16x16")
       .option("scheduler", "S", "static|dynamic|work-stealing", "dynamic")
       .option("threads", "N", "worker threads", "1")
@@ -32,7 +33,6 @@ int cmd_render(int argc, char** argv) {
   RenderOptions o;
   o.algorithm = parse_algorithm(args.str("algorithm"));
   o.culling = parse_culling(args.str("culling"));
-  if (o.culling == Culling::Octree) throw UsageError("zsweep render: --culling octree is not implemented yet; use bins");
   o.tiling = TilingSpec::parse(args.str("tiling"));
   if (o.tiling.kind == TilingSpec::Kind::Adaptive)
     throw UsageError("zsweep render: --tiling adaptive is not implemented yet; use XxY");
@@ -47,10 +47,13 @@ int cmd_render(int argc, char** argv) {
   const MeshCheck check = check_mesh(s.dataset->mesh);
   if (!check.ok()) throw std::runtime_error(s.dataset->source + ": " + check.error);
   const MeshTopology topo = build_topology(s.dataset->mesh);
+  std::unique_ptr<FaceOctree> octree;
+  if (o.algorithm == Algorithm::Tiled && o.culling == Culling::Octree)
+    octree = std::make_unique<FaceOctree>(build_face_octree(s.dataset->mesh, topo));
   Frame frame;
   std::vector<double> times;
   for (int r = 0; r < repeat; ++r) {
-    frame = render_frame(s.scene, topo, s.camera, o);
+    frame = render_frame(s.scene, topo, s.camera, o, octree.get());
     times.push_back(frame.stats.total_s);
     if (repeat > 1) std::fprintf(stderr, "\rrender: %d/%d", r + 1, repeat);
   }
