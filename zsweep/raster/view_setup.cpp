@@ -15,16 +15,16 @@ namespace {
 constexpr int kOutwardFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 
 // Plane v = va + vx·(x − xa) + vy·(y − ya) through three screen points carrying value v.
+// A degenerate (zero unsnapped area) triangle gets a constant plane.
 struct PlaneFit {
   double vx = 0, vy = 0;
-  bool ok = false;
 };
 PlaneFit fit_plane(const Vec3& a, const Vec3& b, const Vec3& c, double va, double vb, double vc) {
   const double e1x = b.x - a.x, e1y = b.y - a.y, e2x = c.x - a.x, e2y = c.y - a.y;
   const double det = e1x * e2y - e1y * e2x;
   if (det == 0) return {};
   const double d1 = vb - va, d2 = vc - va;
-  return {(d1 * e2y - d2 * e1y) / det, (e1x * d2 - e2x * d1) / det, true};
+  return {(d1 * e2y - d2 * e1y) / det, (e1x * d2 - e2x * d1) / det};
 }
 
 }  // namespace
@@ -49,8 +49,8 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
     for (std::size_t f = r.begin(); f != r.end(); ++f) {
       FaceSetup& fs = vs.faces[f];
       std::array<VertexId, 3> v = topo.faces[f];
-      std::uint32_t flags = 0;
-      if (topo.is_boundary(static_cast<FaceId>(f))) {
+      const bool boundary = topo.is_boundary(static_cast<FaceId>(f));
+      if (boundary) {
         // Order the vertices outward from the face's cell, so the snapped area's sign says
         // whether the ray enters or leaves the mesh here.
         const CellId c = topo.face_cells[f][0];
@@ -82,7 +82,7 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
       }
       // Screen-space outward normal of a world-positive ordering points into the cell (the
       // world→screen map flips handedness), so a clockwise snapped triangle faces away.
-      if (flags == 0 && topo.is_boundary(static_cast<FaceId>(f))) flags = ar > 0 ? kBoundaryEnter : kBoundaryExit;
+      const std::uint32_t flags = !boundary ? 0u : (ar > 0 ? kBoundaryEnter : kBoundaryExit);
       for (int i = 0; i < 3; ++i) {
         fs.X[i] = X[i];
         fs.Y[i] = Y[i];
