@@ -57,12 +57,6 @@ std::string quoted(std::string_view token) {
   return out;
 }
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 class LineReader {
  public:
   LineReader(const std::string& path, const Line& line) : path_(path), line_(line) {}

@@ -194,24 +194,28 @@ void TextScanner::finish_line() {
   ++line_;
 }
 
-std::int64_t TextScanner::parse_int(std::string_view tok, const char* expected) const {
-  std::int64_t v = 0;
+namespace {
+
+// A whole token as one number, or the scanner's error saying why not.
+template <class T>
+T parse_whole(const TextScanner& scanner, std::string_view tok, const char* expected) {
+  T v{};
   const char* stop = nullptr;
   std::errc ec{};
   if (parse_at(tok.data(), tok.data() + tok.size(), v, stop, ec) && stop == tok.data() + tok.size()) return v;
   if (ec == std::errc::result_out_of_range)
-    fail(std::string(expected) + " " + quote_token(tok) + " is out of range in " + record_name());
-  fail("expected " + std::string(expected) + ", got " + quote_token(tok) + " in " + record_name());
+    scanner.fail(std::string(expected) + " " + quote_token(tok) + " is out of range in " + scanner.record_name());
+  scanner.fail("expected " + std::string(expected) + ", got " + quote_token(tok) + " in " + scanner.record_name());
+}
+
+}  // namespace
+
+std::int64_t TextScanner::parse_int(std::string_view tok, const char* expected) const {
+  return parse_whole<std::int64_t>(*this, tok, expected);
 }
 
 double TextScanner::parse_double(std::string_view tok, const char* expected) const {
-  double v = 0;
-  const char* stop = nullptr;
-  std::errc ec{};
-  if (parse_at(tok.data(), tok.data() + tok.size(), v, stop, ec) && stop == tok.data() + tok.size()) return v;
-  if (ec == std::errc::result_out_of_range)
-    fail(std::string(expected) + " " + quote_token(tok) + " is out of range in " + record_name());
-  fail("expected " + std::string(expected) + ", got " + quote_token(tok) + " in " + record_name());
+  return parse_whole<double>(*this, tok, expected);
 }
 
 void TextScanner::seek_forward(std::size_t offset) {

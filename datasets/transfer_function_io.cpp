@@ -15,12 +15,6 @@
 namespace zs {
 namespace {
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 class JsonTfReader {
  public:
   explicit JsonTfReader(const std::string& path) : path_(path) {}
