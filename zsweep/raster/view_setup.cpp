@@ -34,8 +34,12 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
   ViewSetup vs;
   vs.orthographic = camera.orthographic();
   vs.screen.resize(mesh.vertex_count());
+  std::vector<double> scalar(mesh.vertex_count());  // normalised, shared by every face of a vertex
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertex_count(), 8192), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) vs.screen[i] = camera.to_screen(mesh.points[i]);
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      vs.screen[i] = camera.to_screen(mesh.points[i]);
+      scalar[i] = scene.range.normalise(mesh.scalars[i]);
+    }
   });
 
   const std::size_t nf = topo.face_count();
@@ -87,9 +91,9 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
         fs.X[i] = X[i];
         fs.Y[i] = Y[i];
       }
-      const double sa = scene.range.normalise(mesh.scalars[v[0]]);
-      const double sb = scene.range.normalise(mesh.scalars[v[ar < 0 ? 2 : 1]]);
-      const double sc = scene.range.normalise(mesh.scalars[v[ar < 0 ? 1 : 2]]);
+      const double sa = scalar[v[0]];
+      const double sb = scalar[v[ar < 0 ? 2 : 1]];
+      const double sc = scalar[v[ar < 0 ? 1 : 2]];
       auto q_of = [&](const Vec3& p) { return vs.orthographic ? p.z : 1.0 / p.z; };
       auto p_of = [&](const Vec3& p, double s) { return vs.orthographic ? s : s / p.z; };
       const PlaneFit qf = fit_plane(pa, pb, pc, q_of(pa), q_of(pb), q_of(pc));

@@ -135,16 +135,24 @@ Image render_reference(const Scene& scene, const Camera& camera, const Reference
 
   auto render_band = [&](int b) {
     const int y_begin = b * kBandRows, y_end = std::min(H, y_begin + kBandRows);
-    std::vector<std::vector<Hit>> hits(static_cast<std::size_t>(W) * (y_end - y_begin));
+    const std::size_t band_pixels = static_cast<std::size_t>(W) * (y_end - y_begin);
+    std::vector<std::vector<Hit>> hits(band_pixels);
+    // Each pixel's ray in view space, once per band rather than once per covering cell.
+    std::vector<Vec3> origin(band_pixels), direction(band_pixels);
+    for (int y = y_begin; y < y_end; ++y)
+      for (int x = 0; x < W; ++x) {
+        const Ray ray = camera.ray(x + 0.5, y + 0.5);
+        const std::size_t p = static_cast<std::size_t>(y - y_begin) * W + x;
+        origin[p] = camera.to_view(ray.origin);
+        direction[p] = camera.to_view(ray.origin + ray.direction) - origin[p];
+      }
     for (std::uint32_t ci : band_cells[b]) {
       const CellShape& c = cells[ci];
       for (int y = std::max(c.y0, y_begin); y <= std::min(c.y1, y_end - 1); ++y)
         for (int x = c.x0; x <= c.x1; ++x) {
-          const Ray ray = camera.ray(x + 0.5, y + 0.5);
-          const Vec3 o = camera.to_view(ray.origin);
-          const Vec3 d = camera.to_view(ray.origin + ray.direction) - o;
+          const std::size_t p = static_cast<std::size_t>(y - y_begin) * W + x;
           Hit h;
-          if (clip_ray(c, o, d, h)) hits[static_cast<std::size_t>(y - y_begin) * W + x].push_back(h);
+          if (clip_ray(c, origin[p], direction[p], h)) hits[p].push_back(h);
         }
     }
     std::uint64_t seg = 0, ovl = 0, most = 0;
