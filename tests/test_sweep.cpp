@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "datasets/generators.hpp"
+#include "datasets/registry.hpp"
+#include "test_support.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
 #include "zsweep/reference/reference_renderer.hpp"
 #include "zsweep/render/render_frame.hpp"
@@ -141,4 +143,53 @@ TEST_CASE("compositing triggers change memory and passes, never the image", "[sw
   REQUIRE(end.stats.counts.composite_passes == 16);  // one final pass per tile
   REQUIRE(target.stats.counts.composite_passes > 16);
   REQUIRE(target.stats.counts.peak_list_length < end.stats.counts.peak_list_length);
+}
+
+TEST_CASE("entries never land before the sweep front: tilings agree bitwise on a dense jittered mesh", "[sweep]") {
+  // Plane extrapolation at snapped pixel centres can put an entry slightly nearer than its
+  // face's nearest vertex; unless clamped, a compositing pass may already have passed it,
+  // and the result would depend on where the tile boundaries fall.
+  GridFieldSpec g;
+  g.nx = g.ny = g.nz = 14;
+  g.jitter = 0.2;  // the registry's gaussians:14, where this view clamps an entry
+  const TetMesh mesh = generate_grid_field(g);
+  const MeshTopology topo = build_topology(mesh);
+  const Scene scene = make_scene(mesh, builtin_transfer_function("default"), LengthUnit::Diagonal);
+  CameraSpec spec;
+  spec.width = spec.height = 300;
+  spec.rot_y_deg = 31;
+  spec.rot_x_deg = 17;
+  const Camera camera(spec, scene.bounds);
+  RenderOptions base;
+  base.algorithm = Algorithm::Original;
+  const std::uint64_t want = image_hash(render_frame(scene, topo, camera, base).image);
+  std::uint64_t clamped = 0;
+  for (const std::string tiling : {"1x1", "7x5", "16x16", "37x41", "adaptive"}) {
+    INFO("tiling " << tiling);
+    const Frame f = render_frame(scene, topo, camera, tiled(tiling));
+    REQUIRE(image_hash(f.image) == want);
+    clamped += f.stats.counts.entries_clamped;
+  }
+  REQUIRE(clamped > 0);  // the mesh and view really exercise the clamp
+}
+
+TEST_CASE("Post at 1024^2: tilings agree bitwise with the original sweep", "[sweep][slow]") {
+  // The view where unclamped plane extrapolation made 16x16 and 32x32 differ from original.
+  const std::string xyz = zs::test::shared_data("plot3d/postxyz.bin");
+  if (xyz.empty()) return;
+  const Dataset post = load_dataset("post");
+  const MeshTopology topo = build_topology(post.mesh);
+  const Scene scene = make_scene(post.mesh, builtin_transfer_function("default"), LengthUnit::Diagonal);
+  CameraSpec spec;
+  spec.width = spec.height = 1024;
+  spec.rot_y_deg = 30;
+  spec.rot_x_deg = 20;
+  const Camera camera(spec, scene.bounds);
+  RenderOptions base;
+  base.algorithm = Algorithm::Original;
+  const std::uint64_t want = image_hash(render_frame(scene, topo, camera, base).image);
+  for (const std::string tiling : {"16x16", "32x32"}) {
+    INFO("tiling " << tiling);
+    REQUIRE(image_hash(render_frame(scene, topo, camera, tiled(tiling, SchedulerKind::Dynamic, 2)).image) == want);
+  }
 }

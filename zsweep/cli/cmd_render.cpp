@@ -21,7 +21,7 @@ int cmd_render(int argc, char** argv) {
       .option("stats", "FILE", "write frame totals and per-tile statistics as JSON")
       .option("algorithm", "A", "original|tiled", "tiled")
       .option("culling", "C", "tiled culling: bins (screen bins per frame) or octree (view-independent face octree)", "bins")
-      .option("tiling", "T", "XxY (e.g. 16x16, 1x1)", "16x16")
+      .option("tiling", "T", "XxY (e.g. 16x16, 1x1), adaptive or adaptive:SHARE (max share of the estimated cost per tile)", "16x16")
       .option("scheduler", "S", "static|dynamic|work-stealing", "dynamic")
       .option("threads", "N", "worker threads", "1")
       .option("allocator", "A", "pixel-list nodes: heap|pool|arena|tbb", "pool")
@@ -34,8 +34,6 @@ int cmd_render(int argc, char** argv) {
   o.algorithm = parse_algorithm(args.str("algorithm"));
   o.culling = parse_culling(args.str("culling"));
   o.tiling = TilingSpec::parse(args.str("tiling"));
-  if (o.tiling.kind == TilingSpec::Kind::Adaptive)
-    throw UsageError("zsweep render: --tiling adaptive is not implemented yet; use XxY");
   o.scheduler = parse_scheduler(args.str("scheduler"));
   o.threads = static_cast<int>(args.integer("threads", 1, 1024));
   o.allocator = parse_allocator(args.str("allocator"));

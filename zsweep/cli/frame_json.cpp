@@ -16,6 +16,7 @@ nlohmann::json options_json(const RenderOptions& o) {
 static nlohmann::json counts_json(const SweepCounts& c) {
   return {{"faces_projected", c.faces_projected},   {"vertices_swept", c.vertices_swept},
           {"entries_inserted", c.entries_inserted}, {"entries_composited", c.entries_composited},
+          {"entries_clamped", c.entries_clamped},
           {"segments_integrated", c.segments_integrated}, {"composite_passes", c.composite_passes},
           {"peak_list_length", c.peak_list_length}};
 }

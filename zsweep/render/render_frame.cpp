@@ -12,6 +12,7 @@
 #include <tbb/parallel_sort.h>
 
 #include "zsweep/optics/quadrature_integrator.hpp"
+#include "zsweep/policy/adaptive_tiling.hpp"
 #include "zsweep/raster/view_setup.hpp"
 #include "zsweep/sweep/face_bins.hpp"
 #include "zsweep/sweep/tile_sweeper.hpp"
@@ -77,7 +78,10 @@ struct FrameSweep {
   void run_tiled() {
     const int W = camera.width(), H = camera.height();
     const auto t_cull = Clock::now();
-    const std::vector<PixelRect> tiles = uniform_tiles(W, H, options.tiling.nx, options.tiling.ny);
+    const std::vector<PixelRect> tiles =
+        options.tiling.kind == TilingSpec::Kind::Adaptive
+            ? adaptive_tiles(view, W, H, options.tiling.max_share, options.tile_cost).tiles
+            : uniform_tiles(W, H, options.tiling.nx, options.tiling.ny);
     const bool use_octree = options.culling == Culling::Octree;
     const Csr bins = use_octree ? Csr{} : bin_faces(view, tiles, W, H);
     const std::vector<PixelRect> leaf_rects = use_octree ? project_leaves(*octree, camera) : std::vector<PixelRect>{};
@@ -128,7 +132,7 @@ struct FrameSweep {
             me.vertex_stamp[v] = static_cast<std::uint32_t>(t);
             ++vertices;
           }
-        me.sweeper.project(view.faces[f]);
+        me.sweeper.project(view.faces[f], view.face_near[f]);
       }
       const auto tc = Clock::now();
       me.sweeper.finish(frame.image);
@@ -173,7 +177,7 @@ struct FrameSweep {
         for (FaceId f : topo.cell_faces[c]) {
           if (face_done[f]) continue;
           face_done[f] = true;
-          if (!view.faces[f].empty()) sweeper.project(view.faces[f]);
+          if (!view.faces[f].empty()) sweeper.project(view.faces[f], view.face_near[f]);
           else ++sweeper.counts().faces_projected;
         }
       }
@@ -205,6 +209,7 @@ struct FrameSweep {
         c.vertices_swept += r.counts.vertices_swept;
         c.entries_inserted += r.counts.entries_inserted;
         c.entries_composited += r.counts.entries_composited;
+        c.entries_clamped += r.counts.entries_clamped;
         c.segments_integrated += r.counts.segments_integrated;
         c.composite_passes += r.counts.composite_passes;
         c.peak_list_length = std::max(c.peak_list_length, r.counts.peak_list_length);

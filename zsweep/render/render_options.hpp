@@ -6,6 +6,7 @@
 
 #include "zsweep/policy/node_allocator.hpp"
 #include "zsweep/policy/scheduler.hpp"
+#include "zsweep/policy/tile_cost.hpp"
 #include "zsweep/policy/tiling.hpp"
 #include "zsweep/sweep/composite_trigger.hpp"
 
@@ -23,6 +24,7 @@ struct RenderOptions {
   Algorithm algorithm = Algorithm::Tiled;
   Culling culling = Culling::Bins;
   TilingSpec tiling;  // ignored by `original`, which sweeps the whole screen
+  TileCost tile_cost;  // the adaptive tiling's cost model
   SchedulerKind scheduler = SchedulerKind::Dynamic;
   int threads = 1;
   AllocatorKind allocator = AllocatorKind::Pool;

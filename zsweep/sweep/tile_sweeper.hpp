@@ -22,6 +22,7 @@ struct SweepCounts {
   std::uint64_t vertices_swept = 0;
   std::uint64_t entries_inserted = 0;
   std::uint64_t entries_composited = 0;
+  std::uint64_t entries_clamped = 0;  // plane said nearer than the face's nearest vertex
   std::uint64_t segments_integrated = 0;
   std::uint64_t composite_passes = 0;
   std::uint32_t peak_list_length = 0;
@@ -44,12 +45,22 @@ class TileSweeper {
     queued_.assign(n, 0);
     touched_.clear();
     counts_ = {};
+#ifdef ZS_COUNT_INVARIANTS
+    front_ = -std::numeric_limits<float>::infinity();
+#endif
   }
 
-  void project(const FaceSetup& face) {
+  // `near` is the depth of the face's nearest vertex. Plane extrapolation at a snapped pixel
+  // centre can fall slightly nearer; clamping keeps every entry behind the sweep front, so
+  // no compositing pass can already have passed it, whatever the tiling.
+  void project(const FaceSetup& face, float near) {
     ++counts_.faces_projected;
     rasterize_face(face, rect_, [&](int x, int y) {
-      const FaceSample fs = sample_face<Orthographic>(face, x, y);
+      FaceSample fs = sample_face<Orthographic>(face, x, y);
+      if (!(fs.depth >= near)) {
+        fs.depth = near;
+        ++counts_.entries_clamped;
+      }
       insert(static_cast<std::size_t>(y - rect_.y0) * rect_.width() + (x - rect_.x0), fs, face.tag);
     });
   }
@@ -58,6 +69,9 @@ class TileSweeper {
   // still unprojected can put an entry there.
   void composite_before(float depth) {
     ++counts_.composite_passes;
+#ifdef ZS_COUNT_INVARIANTS
+    front_ = depth;
+#endif
     std::size_t keep = 0;
     for (std::size_t i = 0; i < touched_.size(); ++i) {
       const std::uint32_t p = touched_[i];
@@ -94,6 +108,9 @@ class TileSweeper {
 
  private:
   void insert(std::size_t p, const FaceSample& fs, std::uint32_t tag) {
+#ifdef ZS_COUNT_INVARIANTS
+    assert(!(fs.depth < front_) && "an entry landed before the last compositing front");
+#endif
     PixelNode* n = nodes_.allocate();
     n->depth = fs.depth;
     n->scalar = fs.scalar;
@@ -153,6 +170,9 @@ class TileSweeper {
   std::vector<std::uint8_t> queued_;
   std::vector<std::uint32_t> touched_;  // pixels holding ≥ 2 entries, in first-touch order
   SweepCounts counts_;
+#ifdef ZS_COUNT_INVARIANTS
+  float front_ = 0;  // depth of the last compositing pass: no entry may land before it
+#endif
 };
 
 }  // namespace zs

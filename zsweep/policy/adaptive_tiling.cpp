@@ -1,0 +1,112 @@
+#include "zsweep/policy/adaptive_tiling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "zsweep/raster/fixed_point.hpp"
+
+namespace zs {
+namespace {
+
+// Summed-area table of the cost map: cost of any cell-aligned rectangle in O(1).
+struct CostMap {
+  int cw, ch, cell, width, height;
+  std::vector<double> sat;  // (cw+1)·(ch+1)
+
+  double sum(int i0, int j0, int i1, int j1) const {  // cells [i0,i1)×[j0,j1)
+    auto at = [&](int i, int j) { return sat[static_cast<std::size_t>(j) * (cw + 1) + i]; };
+    return at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0);
+  }
+};
+
+CostMap build_cost_map(const ViewSetup& view, int W, int H, const TileCost& cost, int cell) {
+  CostMap m{(W + cell - 1) / cell, (H + cell - 1) / cell, cell, W, H, {}};
+  std::vector<double> grid(static_cast<std::size_t>(m.cw) * m.ch, 0.0);
+  for (int j = 0; j < m.ch; ++j)
+    for (int i = 0; i < m.cw; ++i) {
+      const int w = std::min(cell, W - i * cell), h = std::min(cell, H - j * cell);
+      grid[static_cast<std::size_t>(j) * m.cw + i] = cost.per_pixel * w * h;
+    }
+  const PixelRect screen{0, 0, W, H};
+  for (const FaceSetup& f : view.faces) {
+    if (f.empty()) continue;
+    const PixelRect r = face_pixel_bounds(f, screen);
+    if (r.empty()) continue;
+    // The face's cost spread over its pixel bounds: per-face overhead plus its covered area.
+    const double pixels = double(area2(f.X[0], f.Y[0], f.X[1], f.Y[1], f.X[2], f.Y[2])) / (2.0 * kSubpixel * kSubpixel);
+    const double density = (cost.per_face + cost.per_entry * pixels) / double(r.area());
+    for (int j = r.y0 / cell; j <= (r.y1 - 1) / cell; ++j)
+      for (int i = r.x0 / cell; i <= (r.x1 - 1) / cell; ++i) {
+        const int ox = std::min(r.x1, (i + 1) * cell) - std::max(r.x0, i * cell);
+        const int oy = std::min(r.y1, (j + 1) * cell) - std::max(r.y0, j * cell);
+        grid[static_cast<std::size_t>(j) * m.cw + i] += density * ox * oy;
+      }
+  }
+  m.sat.assign(static_cast<std::size_t>(m.cw + 1) * (m.ch + 1), 0.0);
+  for (int j = 0; j < m.ch; ++j)
+    for (int i = 0; i < m.cw; ++i)
+      m.sat[static_cast<std::size_t>(j + 1) * (m.cw + 1) + i + 1] = grid[static_cast<std::size_t>(j) * m.cw + i] +
+                                                                    m.sat[static_cast<std::size_t>(j) * (m.cw + 1) + i + 1] +
+                                                                    m.sat[static_cast<std::size_t>(j + 1) * (m.cw + 1) + i] -
+                                                                    m.sat[static_cast<std::size_t>(j) * (m.cw + 1) + i];
+  return m;
+}
+
+struct CellRect {
+  int i0, j0, i1, j1;
+  double cost;
+  bool operator<(const CellRect& o) const { return cost < o.cost; }
+};
+
+}  // namespace
+
+AdaptiveTiles adaptive_tiles(const ViewSetup& view, int W, int H, double max_share, const TileCost& cost, int cell) {
+  const CostMap m = build_cost_map(view, W, H, cost, cell);
+  const double total = m.sum(0, 0, m.cw, m.ch);
+  const double limit = max_share * total;
+  constexpr std::size_t kMaxTiles = 1 << 14;
+  std::priority_queue<CellRect> open;
+  std::vector<CellRect> done;
+  open.push({0, 0, m.cw, m.ch, total});
+  while (!open.empty()) {
+    CellRect r = open.top();
+    open.pop();
+    const bool wide = r.i1 - r.i0 >= r.j1 - r.j0;
+    const int lo = wide ? r.i0 : r.j0, hi = wide ? r.i1 : r.j1;
+    if (r.cost <= limit || hi - lo < 2 || open.size() + done.size() + 1 >= kMaxTiles) {
+      done.push_back(r);
+      continue;
+    }
+    // The cut that best halves the cost (prefix cost is monotone along the axis).
+    int best = lo + 1;
+    double best_gap = INFINITY;
+    for (int k = lo + 1; k < hi; ++k) {
+      const double left = wide ? m.sum(r.i0, r.j0, k, r.j1) : m.sum(r.i0, r.j0, r.i1, k);
+      const double gap = std::fabs(2 * left - r.cost);
+      if (gap < best_gap) {
+        best_gap = gap;
+        best = k;
+      }
+    }
+    CellRect a = r, b = r;
+    if (wide) a.i1 = b.i0 = best;
+    else a.j1 = b.j0 = best;
+    a.cost = m.sum(a.i0, a.j0, a.i1, a.j1);
+    b.cost = m.sum(b.i0, b.j0, b.i1, b.j1);
+    open.push(a);
+    open.push(b);
+  }
+  // Costliest first: the dynamic scheduler then approximates longest-processing-time order.
+  std::sort(done.begin(), done.end(), [](const CellRect& a, const CellRect& b) {
+    return a.cost != b.cost ? a.cost > b.cost : (a.j0 != b.j0 ? a.j0 < b.j0 : a.i0 < b.i0);
+  });
+  AdaptiveTiles out;
+  for (const CellRect& r : done) {
+    out.tiles.push_back({r.i0 * cell, r.j0 * cell, std::min(W, r.i1 * cell), std::min(H, r.j1 * cell)});
+    out.estimated_s.push_back(r.cost);
+  }
+  return out;
+}
+
+}  // namespace zs
