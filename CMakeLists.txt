@@ -25,6 +25,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # the same way wherever it is inlined: never let the compiler fuse multiply-adds.
 add_compile_options(-ffp-contract=off)
 
+if(ZS_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(zsweep)
 add_subdirectory(datasets)
 add_subdirectory(counters)
@@ -36,6 +40,5 @@ if(ZS_BUILD_BENCHMARKS)
 endif()
 if(ZS_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
-  enable_testing()
   add_subdirectory(tests)
 endif()

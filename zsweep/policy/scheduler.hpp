@@ -23,16 +23,25 @@ std::string scheduler_name(SchedulerKind);
 std::vector<std::string> scheduler_names();
 
 // Runs sweep(worker, tile) for every tile in [0, tiles) on exactly `threads` workers; worker
-// ids are in [0, threads). The calling thread is worker 0 for static and dynamic.
+// ids are in [0, threads). The calling thread is worker 0 for static and dynamic. The caller
+// holds a ThreadBudget of at least `threads`.
+// oneTBB caps its pool at the core count; an explicit larger thread count must still get that
+// many workers, so the cap is lifted while this object lives (one frame), never for good.
+class ThreadBudget {
+ public:
+  explicit ThreadBudget(int threads)
+      : allow_(tbb::global_control::max_allowed_parallelism,
+               std::max<std::size_t>(threads, tbb::global_control::active_value(
+                                                  tbb::global_control::max_allowed_parallelism))) {}
+
+ private:
+  tbb::global_control allow_;
+};
+
 template <class Sweep>
 void run_tiles(SchedulerKind kind, int threads, std::size_t tiles, Sweep&& sweep) {
   threads = threads < 1 ? 1 : threads;
   if (kind == SchedulerKind::WorkStealing) {
-    // TBB caps its pool at the core count; an explicit larger thread count must still get
-    // that many workers, so lift the cap for the duration of this run only.
-    tbb::global_control allow(tbb::global_control::max_allowed_parallelism,
-                              std::max<std::size_t>(threads, tbb::global_control::active_value(
-                                                                 tbb::global_control::max_allowed_parallelism)));
     tbb::task_arena arena(threads);
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1),

@@ -245,6 +245,21 @@ void sweep_with_nodes(const Scene& scene, const MeshTopology& topo, const Camera
       make_node_allocator(options.allocator));
 }
 
+Frame render_frame_in_arena(const Scene& scene, const MeshTopology& topo, const Camera& camera,
+                            const RenderOptions& options, const FaceOctree* octree) {
+  const auto t0 = Clock::now();
+  Frame frame;
+  frame.image = Image(camera.width(), camera.height());
+  const ViewSetup view = make_view_setup(scene, topo, camera);
+  frame.stats.setup_s = seconds_between(t0, Clock::now());
+  frame.stats.empty_faces = view.empty_faces;
+  const QuadratureIntegrator integrator(scene.tf, options.quadrature_points);
+  if (camera.orthographic()) sweep_with_nodes<true>(scene, topo, camera, options, view, integrator, octree, frame);
+  else sweep_with_nodes<false>(scene, topo, camera, options, view, integrator, octree, frame);
+  frame.stats.total_s = seconds_between(t0, Clock::now());
+  return frame;
+}
+
 }  // namespace
 
 double load_imbalance(const std::vector<double>& busy) {
@@ -261,16 +276,13 @@ Frame render_frame(const Scene& scene, const MeshTopology& topo, const Camera& c
                    const FaceOctree* octree) {
   if (options.algorithm == Algorithm::Tiled && options.culling == Culling::Octree && !octree)
     throw std::invalid_argument("octree culling needs the mesh's FaceOctree (build_face_octree)");
-  const auto t0 = Clock::now();
+  // The whole frame, set-up included, runs on exactly `threads` threads, so a 1-thread frame
+  // is a 1-thread measurement.
+  const int threads = options.algorithm == Algorithm::Original ? 1 : std::max(1, options.threads);
+  const ThreadBudget budget(threads);
+  tbb::task_arena arena(threads);
   Frame frame;
-  frame.image = Image(camera.width(), camera.height());
-  const ViewSetup view = make_view_setup(scene, topo, camera);
-  frame.stats.setup_s = seconds_between(t0, Clock::now());
-  frame.stats.empty_faces = view.empty_faces;
-  const QuadratureIntegrator integrator(scene.tf, options.quadrature_points);
-  if (camera.orthographic()) sweep_with_nodes<true>(scene, topo, camera, options, view, integrator, octree, frame);
-  else sweep_with_nodes<false>(scene, topo, camera, options, view, integrator, octree, frame);
-  frame.stats.total_s = seconds_between(t0, Clock::now());
+  arena.execute([&] { frame = render_frame_in_arena(scene, topo, camera, options, octree); });
   return frame;
 }
 

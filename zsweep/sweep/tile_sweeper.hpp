@@ -38,6 +38,7 @@ class TileSweeper {
     rect_ = rect;
     const std::size_t n = static_cast<std::size_t>(rect.area());
     head_.assign(n, nullptr);
+    tail_.assign(n, nullptr);
     light_.assign(n * 4, 0.0f);
     for (std::size_t i = 0; i < n; ++i) light_[i * 4 + 3] = 1.0f;  // transmittance
     inside_.assign(n, 0);
@@ -92,7 +93,7 @@ class TileSweeper {
         if (PixelNode* last = head_[p]) {  // the final exit: nothing behind it
           ++counts_.entries_composited;
           nodes_.release(last);
-          head_[p] = nullptr;
+          head_[p] = tail_[p] = nullptr;
           length_[p] = 0;
         }
         float* out = image.pixel(x, y);
@@ -115,10 +116,12 @@ class TileSweeper {
     n->depth = fs.depth;
     n->scalar = fs.scalar;
     n->tag = tag;
-    PixelNode** link = &head_[p];
-    while (*link && entry_before((*link)->depth, (*link)->tag, fs.depth, tag)) link = &(*link)->next;
-    n->next = *link;
-    *link = n;
+    PixelNode* after = tail_[p];
+    while (after && entry_before(fs.depth, tag, after->depth, after->tag)) after = after->prev;
+    n->prev = after;
+    n->next = after ? after->next : head_[p];
+    (after ? after->next : head_[p]) = n;
+    (n->next ? n->next->prev : tail_[p]) = n;
     ++counts_.entries_inserted;
     if (++length_[p] > counts_.peak_list_length) counts_.peak_list_length = length_[p];
     if (length_[p] >= 2 && !queued_[p]) {
@@ -156,6 +159,7 @@ class TileSweeper {
       --length_[p];
       node = back;
     }
+    node->prev = nullptr;
     head_[p] = node;
   }
 
@@ -163,7 +167,7 @@ class TileSweeper {
   const Integrator& integrator_;
   const Camera& camera_;
   PixelRect rect_;
-  std::vector<PixelNode*> head_;
+  std::vector<PixelNode*> head_, tail_;  // nearest and deepest entry of each pixel
   std::vector<float> light_;          // r, g, b, transmittance per pixel
   std::vector<std::int16_t> inside_;  // boundary crossings so far: > 0 means inside the mesh
   std::vector<std::uint32_t> length_;

@@ -1,0 +1,18 @@
+// Registration of the render cases with Google Benchmark: per case a one-frame image check
+// against the 1-thread `original`, then the timed frames and the custom counters.
+#pragma once
+
+#include <vector>
+
+#include "bench_data.hpp"
+#include "bench_matrix.hpp"
+
+namespace zs::bench {
+
+// `cache` must outlive the benchmark run; cases are registered in the given order.
+void register_cases(const std::vector<CaseSpec>& cases, DatasetCache& cache);
+
+// Cases that reported an error so far (failed load, image mismatch, failed render).
+int failed_cases();
+
+}  // namespace zs::bench

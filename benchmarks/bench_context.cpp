@@ -1,0 +1,127 @@
+// Gathers the report context: git revision at run time (guarded popen), build facts from
+// compile definitions set in benchmarks/CMakeLists.txt, oneTBB/PAPI versions, dataset hashes.
+#include "bench_context.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include <benchmark/benchmark.h>
+#include <oneapi/tbb/version.h>
+
+#ifdef ZS_HAVE_PAPI
+#include <papi.h>
+#endif
+
+#include "bench_scene.hpp"
+#include "datasets/data_dir.hpp"
+
+#ifndef ZS_BENCH_SOURCE_DIR
+#define ZS_BENCH_SOURCE_DIR ""
+#endif
+#ifndef ZS_BENCH_CXX_FLAGS
+#define ZS_BENCH_CXX_FLAGS "unknown"
+#endif
+#ifndef ZS_BENCH_BUILD_TYPE
+#define ZS_BENCH_BUILD_TYPE "unknown"
+#endif
+#ifndef ZS_BENCH_PAPI_PKG_VERSION
+#define ZS_BENCH_PAPI_PKG_VERSION ""
+#endif
+
+namespace zs::bench {
+namespace {
+
+// First line of a shell command's output, or "" when it cannot run or prints nothing.
+std::string first_line(const std::string& command) {
+  FILE* p = popen(command.c_str(), "r");
+  if (!p) return {};
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int rc = pclose(p);
+  if (rc != 0) return {};
+  const std::size_t nl = out.find('\n');
+  return nl == std::string::npos ? out : out.substr(0, nl);
+}
+
+std::string git_revision() {
+  const std::string dir = ZS_BENCH_SOURCE_DIR;
+  if (dir.empty() || dir.find('\'') != std::string::npos) return "unknown (source directory not known)";
+  const std::string git = "git -C '" + dir + "' ";
+  const std::string head = first_line(git + "rev-parse HEAD 2>/dev/null");
+  if (head.empty()) return "unknown (git rev-parse failed in " + dir + ")";
+  const std::string dirty = first_line(git + "status --porcelain --untracked-files=no 2>/dev/null");
+  return head + (dirty.empty() ? "" : " (with uncommitted changes)");
+}
+
+std::string compiler() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("gcc ") + __VERSION__;
+#else
+  return "unknown";
+#endif
+}
+
+std::string papi_version() {
+#ifdef ZS_HAVE_PAPI
+  return std::to_string(PAPI_VERSION_MAJOR(PAPI_VERSION)) + "." + std::to_string(PAPI_VERSION_MINOR(PAPI_VERSION)) + "." +
+         std::to_string(PAPI_VERSION_REVISION(PAPI_VERSION));
+#else
+  const std::string found = ZS_BENCH_PAPI_PKG_VERSION;
+  return found.empty() ? "not built (PAPI not found)"
+                       : "not built (PAPI " + found + " found by pkg-config; the counters library has no PAPI backend yet)";
+#endif
+}
+
+std::string join(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) {
+    if (!s.empty()) s += ',';
+    s += std::to_string(x);
+  }
+  return s;
+}
+
+}  // namespace
+
+void add_context(const BenchSelection& sel, const DatasetCache& cache) {
+  using benchmark::AddCustomContext;
+  AddCustomContext("zsweep_git_revision", git_revision());
+  AddCustomContext("zsweep_compiler", compiler());
+  AddCustomContext("zsweep_cxx_flags", ZS_BENCH_CXX_FLAGS);
+  AddCustomContext("zsweep_build_type", ZS_BENCH_BUILD_TYPE);
+  AddCustomContext("zsweep_tbb_version", std::string(TBB_VERSION_STRING) + " (compiled), " + TBB_runtime_version() +
+                                             " (runtime)");
+  AddCustomContext("zsweep_papi_version", papi_version());
+  AddCustomContext("zsweep_hardware_counters", "unavailable: hardware counters not yet implemented (see issue 5)");
+  AddCustomContext("zsweep_cores", std::to_string(std::thread::hardware_concurrency()));
+  AddCustomContext("zsweep_threads_swept", join(sel.threads));
+  AddCustomContext("zsweep_sizes", join(sel.sizes));
+  AddCustomContext("zsweep_scale", std::to_string(sel.scale) + " (ZS_BENCH_SCALE)");
+  AddCustomContext("zsweep_mode", sel.quick ? "quick (CI matrix)" : "full matrix");
+  AddCustomContext("zsweep_datasets", sel.dataset_note);
+  const auto dir = find_data_dir();
+  AddCustomContext("zsweep_data_dir", dir ? *dir : "not found (looked in " + data_dir_search_path() + ")");
+  AddCustomContext("zsweep_view", bench_view_description());
+  AddCustomContext("zsweep_image_check",
+                   "each case's first frame is hashed (FNV-1a over the float bits) and must equal the 1-thread "
+                   "original's; render_frame confines each frame to the case's thread count (a tbb::task_arena)");
+  for (const BenchDataset* d : cache.loaded()) {
+    std::string v;
+    if (!d->error.empty()) {
+      v = "error: " + d->error;
+    } else {
+      char hash[24];
+      std::snprintf(hash, sizeof hash, "%016" PRIx64, d->mesh_hash);
+      v = std::string("fnv1a64(points,scalars,tets) ") + hash + ", " + std::to_string(d->data->mesh.vertex_count()) +
+          " vertices, " + std::to_string(d->data->mesh.cell_count()) + " tets, source " + d->data->source;
+    }
+    AddCustomContext("zsweep_dataset:" + d->spec, v);
+  }
+}
+
+}  // namespace zs::bench
