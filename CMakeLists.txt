@@ -24,6 +24,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Bitwise-identical images across tilings and schedulers need every plane evaluation rounded
 # the same way wherever it is inlined: never let the compiler fuse multiply-adds.
 add_compile_options(-ffp-contract=off)
+# Nothing reads errno after maths calls; without it sqrt and lrint compile to single instructions.
+add_compile_options(-fno-math-errno)
 
 if(ZS_BUILD_TESTS)
   enable_testing()

@@ -15,7 +15,8 @@ inline constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
 inline constexpr double kGuardPixels = double(1 << 21);
 
 inline std::int32_t snap(double pixels) {
-  return static_cast<std::int32_t>(std::llround(std::clamp(pixels, -kGuardPixels, kGuardPixels) * kSubpixel));
+  // Round to nearest, ties to even (lrint under the default rounding mode): one instruction.
+  return static_cast<std::int32_t>(std::lrint(std::clamp(pixels, -kGuardPixels, kGuardPixels) * kSubpixel));
 }
 // The snapped position of the centre of pixel column or row i.
 constexpr std::int64_t pixel_centre(int i) { return std::int64_t(i) * kSubpixel + kSubpixel / 2; }
