@@ -46,6 +46,7 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
   vs.faces.resize(nf);
   vs.face_near.resize(nf);
   vs.face_target.resize(nf);
+  std::vector<float> face_far(nf);  // farthest vertex of each face, for the use-set targets
   const int W = camera.width(), H = camera.height();
   std::atomic<std::size_t> empty{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 4096), [&](const auto& r) {
@@ -68,6 +69,7 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
       }
       const Vec3 a = vs.screen[v[0]], b = vs.screen[v[1]], c = vs.screen[v[2]];
       vs.face_near[f] = static_cast<float>(std::max(0.0, std::min({a.z, b.z, c.z})));
+      face_far[f] = static_cast<float>(std::max({a.z, b.z, c.z}));
       std::int32_t X[3] = {snap(a.x), snap(b.x), snap(c.x)};
       std::int32_t Y[3] = {snap(a.y), snap(b.y), snap(c.y)};
       const std::int64_t ar = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
@@ -117,10 +119,9 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
   std::vector<float> vertex_far(mesh.vertex_count(), 0.0f);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertex_count(), 4096), [&](const auto& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      double far = vs.screen[v].z;
-      for (std::uint32_t f : topo.vertex_faces.row(v))
-        for (VertexId u : topo.faces[f]) far = std::max(far, vs.screen[u].z);
-      vertex_far[v] = static_cast<float>(far);
+      float far = static_cast<float>(vs.screen[v].z);
+      for (std::uint32_t f : topo.vertex_faces.row(v)) far = std::max(far, face_far[f]);
+      vertex_far[v] = far;
     }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 8192), [&](const auto& r) {
