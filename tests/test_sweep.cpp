@@ -193,3 +193,31 @@ TEST_CASE("Post at 1024^2: tilings agree bitwise with the original sweep", "[swe
     REQUIRE(image_hash(render_frame(scene, topo, camera, tiled(tiling, SchedulerKind::Dynamic, 2)).image) == want);
   }
 }
+
+TEST_CASE("early ray termination changes the image by at most epsilon and stays tiling-independent", "[sweep]") {
+  GridFieldSpec g;
+  g.nx = g.ny = g.nz = 8;
+  const TetMesh mesh = generate_grid_field(g);
+  const MeshTopology topo = build_topology(mesh);
+  // `dense` has E = κ, so whatever lies behind a transmittance T adds at most T·1.
+  const Scene scene = make_scene(mesh, builtin_transfer_function("dense"), LengthUnit::Diagonal);
+  CameraSpec spec;
+  spec.width = spec.height = 64;
+  spec.rot_y_deg = 15;
+  const Camera camera(spec, scene.bounds);
+  const Frame exact = render_frame(scene, topo, camera, tiled("4x4"));
+  const double eps = 1e-3;
+  std::uint64_t hash = 0;
+  for (const std::string tiling : {"1x1", "4x4", "9x7"}) {
+    RenderOptions o = tiled(tiling);
+    o.early_termination = eps;
+    const Frame f = render_frame(scene, topo, camera, o);
+    INFO("tiling " << tiling);
+    REQUIRE(f.stats.counts.entries_terminated > 0);
+    REQUIRE(f.stats.counts.entries_inserted == f.stats.counts.entries_composited);
+    REQUIRE(compare_images(f.image, exact.image).max_abs <= eps + 1e-6);
+    REQUIRE(compare_images(f.image, exact.image).max_abs > 0);
+    if (hash == 0) hash = image_hash(f.image);
+    REQUIRE(image_hash(f.image) == hash);
+  }
+}

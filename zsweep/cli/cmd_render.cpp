@@ -27,6 +27,7 @@ int cmd_render(int argc, char** argv) {
       .option("allocator", "A", "pixel-list nodes: heap|pool|arena|tbb", "pool")
       .option("composite", "WHEN", "compositing trigger: target-z|every:N|end", "target-z")
       .option("quadrature", "N", "Gauss-Legendre points per segment piece", "4")
+      .option("early-termination", "EPS", "stop a ray once its opacity reaches 1 - EPS (0: never)", "0")
       .option("repeat", "N", "render N times and report the median frame time", "1")
       .flag("check-reference", "also render the reference and report the image error against it");
   if (!args.parse(argc, argv)) return 0;
@@ -39,6 +40,9 @@ int cmd_render(int argc, char** argv) {
   o.allocator = parse_allocator(args.str("allocator"));
   o.trigger = CompositeTrigger::parse(args.str("composite"));
   o.quadrature_points = static_cast<int>(args.integer("quadrature", 1, 8));
+  o.early_termination = args.number("early-termination");
+  if (!(o.early_termination >= 0 && o.early_termination < 1))
+    throw UsageError("zsweep render: --early-termination must be in [0, 1)");
   const int repeat = static_cast<int>(args.integer("repeat", 1, 1000));
 
   const SceneSetup s = load_scene(args);

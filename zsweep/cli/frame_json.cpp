@@ -10,6 +10,7 @@ nlohmann::json options_json(const RenderOptions& o) {
           {"threads", o.threads},
           {"allocator", allocator_name(o.allocator)},
           {"composite_trigger", o.trigger.name()},
+          {"early_termination", o.early_termination},
           {"optics", "quadrature:" + std::to_string(o.quadrature_points)}};
 }
 
@@ -17,6 +18,7 @@ static nlohmann::json counts_json(const SweepCounts& c) {
   return {{"faces_projected", c.faces_projected},   {"vertices_swept", c.vertices_swept},
           {"entries_inserted", c.entries_inserted}, {"entries_composited", c.entries_composited},
           {"entries_clamped", c.entries_clamped},
+          {"entries_terminated", c.entries_terminated},
           {"segments_integrated", c.segments_integrated}, {"composite_passes", c.composite_passes},
           {"peak_list_length", c.peak_list_length}};
 }

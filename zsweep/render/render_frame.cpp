@@ -39,8 +39,9 @@ struct Worker {
   std::vector<TileRecord> records;
   double busy_s = 0;
 
-  Worker(const QuadratureIntegrator& integrator, const Camera& camera, std::size_t vertices, std::size_t faces)
-      : sweeper(nodes, integrator, camera), vertex_stamp(vertices, ~0u), face_stamp(faces, ~0u) {}
+  Worker(const QuadratureIntegrator& integrator, const Camera& camera, float opaque_below, std::size_t vertices,
+         std::size_t faces)
+      : sweeper(nodes, integrator, camera, opaque_below), vertex_stamp(vertices, ~0u), face_stamp(faces, ~0u) {}
 };
 
 template <bool Ortho, class Nodes>
@@ -53,6 +54,8 @@ struct FrameSweep {
   const QuadratureIntegrator& integrator;
   const FaceOctree* octree;
   Frame& frame;
+
+  float opaque_below() const { return static_cast<float>(options.early_termination); }
 
   // Paper's target-z rule, or the periodic / end-only ablations, applied before each step.
   template <class Sweeper>
@@ -90,7 +93,7 @@ struct FrameSweep {
     const int threads = std::max(1, options.threads);
     std::vector<std::unique_ptr<Worker<Ortho, Nodes>>> workers;
     for (int w = 0; w < threads; ++w)
-      workers.push_back(std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, scene.mesh->vertex_count(),
+      workers.push_back(std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, opaque_below(), scene.mesh->vertex_count(),
                                                                use_octree ? topo.face_count() : 0));
 
     const auto t_sweep = Clock::now();
@@ -150,7 +153,7 @@ struct FrameSweep {
 
   void run_original() {
     const TetMesh& mesh = *scene.mesh;
-    auto worker = std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, 0, 0);
+    auto worker = std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, opaque_below(), 0, 0);
     const auto t_sweep = Clock::now();
     TileRecord rec;
     rec.rect = {0, 0, camera.width(), camera.height()};
@@ -210,6 +213,7 @@ struct FrameSweep {
         c.entries_inserted += r.counts.entries_inserted;
         c.entries_composited += r.counts.entries_composited;
         c.entries_clamped += r.counts.entries_clamped;
+        c.entries_terminated += r.counts.entries_terminated;
         c.segments_integrated += r.counts.segments_integrated;
         c.composite_passes += r.counts.composite_passes;
         c.peak_list_length = std::max(c.peak_list_length, r.counts.peak_list_length);

@@ -30,6 +30,8 @@ struct RenderOptions {
   AllocatorKind allocator = AllocatorKind::Pool;
   CompositeTrigger trigger;
   int quadrature_points = 4;
+  // Early ray termination: stop once accumulated opacity ≥ 1 − ε (ε = 0: never).
+  double early_termination = 0;
 };
 
 }  // namespace zs

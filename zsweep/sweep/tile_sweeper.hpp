@@ -23,6 +23,7 @@ struct SweepCounts {
   std::uint64_t entries_inserted = 0;
   std::uint64_t entries_composited = 0;
   std::uint64_t entries_clamped = 0;  // plane said nearer than the face's nearest vertex
+  std::uint64_t entries_terminated = 0;  // not inserted: the pixel was already opaque
   std::uint64_t segments_integrated = 0;
   std::uint64_t composite_passes = 0;
   std::uint32_t peak_list_length = 0;
@@ -31,8 +32,10 @@ struct SweepCounts {
 template <bool Orthographic, class Nodes, class Integrator>
 class TileSweeper {
  public:
-  TileSweeper(Nodes& nodes, const Integrator& integrator, const Camera& camera)
-      : nodes_(nodes), integrator_(integrator), camera_(camera) {}
+  // Early ray termination: a pixel whose transmittance has fallen to `opaque_below` or less
+  // takes no more entries and integrates nothing more (0: never).
+  TileSweeper(Nodes& nodes, const Integrator& integrator, const Camera& camera, float opaque_below = 0)
+      : nodes_(nodes), integrator_(integrator), camera_(camera), opaque_below_(opaque_below) {}
 
   void begin(const PixelRect& rect) {
     rect_ = rect;
@@ -109,6 +112,11 @@ class TileSweeper {
 
  private:
   void insert(std::size_t p, const FaceSample& fs, std::uint32_t tag) {
+    // Everything behind a terminated pixel's composited part would be discarded anyway.
+    if (light_[p * 4 + 3] <= opaque_below_) {
+      ++counts_.entries_terminated;
+      return;
+    }
 #ifdef ZS_COUNT_INVARIANTS
     assert(!(fs.depth < front_) && "an entry landed before the last compositing front");
 #endif
@@ -144,7 +152,7 @@ class TileSweeper {
       PixelNode* back = node->next;
       if (node->tag & kBoundaryEnter) ++inside_[p];
       if (node->tag & kBoundaryExit) --inside_[p];
-      if (inside_[p] > 0) {
+      if (inside_[p] > 0 && light[3] > opaque_below_) {
         const double len = (double(back->depth) - double(node->depth)) * length_scale;
         const SegmentLight s = integrator_.integrate(node->scalar, back->scalar, len);
         const float t = light[3];
@@ -166,6 +174,7 @@ class TileSweeper {
   Nodes& nodes_;
   const Integrator& integrator_;
   const Camera& camera_;
+  float opaque_below_;
   PixelRect rect_;
   std::vector<PixelNode*> head_, tail_;  // nearest and deepest entry of each pixel
   std::vector<float> light_;          // r, g, b, transmittance per pixel
