@@ -58,7 +58,8 @@ class PoolNodes {
 
  private:
   static constexpr std::size_t kChunk = 4096;
-  void grow() {
+  // Out of line so allocate() stays a few instructions and inlines into the insert loop.
+  [[gnu::noinline]] void grow() {
     chunks_.push_back(std::make_unique<PixelNode[]>(kChunk));
     PixelNode* c = chunks_.back().get();
     for (std::size_t i = 0; i < kChunk; ++i) c[i].next = i + 1 < kChunk ? &c[i + 1] : nullptr;
@@ -73,24 +74,28 @@ class ArenaNodes {
  public:
   PixelNode* allocate() {
     count.on_allocate();
-    if (used_ == kChunk) {
-      if (++chunk_ == chunks_.size()) chunks_.push_back(std::make_unique<PixelNode[]>(kChunk));
-      used_ = 0;
-    }
-    if (chunks_.empty()) chunks_.push_back(std::make_unique<PixelNode[]>(kChunk));
-    return &chunks_[chunk_][used_++];
+    if (next_ == end_) next_chunk();
+    return next_++;
   }
   void release(PixelNode*) { count.on_release(); }
   void end_tile() {
     chunk_ = 0;
-    used_ = 0;
+    next_ = end_ = nullptr;
   }
   NodeCount count;
 
  private:
   static constexpr std::size_t kChunk = 16384;
+  [[gnu::noinline]] void next_chunk() {
+    if (next_ != nullptr) ++chunk_;  // the current chunk is full; else the tile just began
+    if (chunk_ == chunks_.size()) chunks_.push_back(std::make_unique<PixelNode[]>(kChunk));
+    next_ = chunks_[chunk_].get();
+    end_ = next_ + kChunk;
+  }
   std::vector<std::unique_ptr<PixelNode[]>> chunks_;
-  std::size_t chunk_ = 0, used_ = 0;
+  std::size_t chunk_ = 0;
+  PixelNode* next_ = nullptr;
+  PixelNode* end_ = nullptr;
 };
 
 // oneTBB's scalable allocator (thread-local heaps) per node.
