@@ -79,7 +79,7 @@ BenchDataset& DatasetCache::prepared(const std::string& spec, bool octree) {
 }
 
 std::uint64_t DatasetCache::reference_hash(BenchDataset& d, int size, const RenderOptions& like, std::string& error) {
-  const std::tuple<int, int> key{size, like.quadrature_points};
+  const std::tuple<int, std::string> key{size, like.optics.name()};
   if (auto it = d.reference.find(key); it != d.reference.end()) {
     error = d.reference_error[key];
     return it->second;
@@ -89,7 +89,7 @@ std::uint64_t DatasetCache::reference_hash(BenchDataset& d, int size, const Rend
   o.threads = 1;
   o.allocator = AllocatorKind::Pool;
   o.trigger = like.trigger;
-  o.quadrature_points = like.quadrature_points;
+  o.optics = like.optics;
   std::uint64_t hash = 0;
   std::string& err = d.reference_error[key];
   const auto t0 = Clock::now();

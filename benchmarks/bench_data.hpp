@@ -26,8 +26,8 @@ struct BenchDataset {
   std::unique_ptr<MeshTopology> topo;
   std::unique_ptr<FaceOctree> octree;
   // (size, quadrature points) → hash of `original` at one thread, or 0 with ref_error set.
-  std::map<std::tuple<int, int>, std::uint64_t> reference;
-  std::map<std::tuple<int, int>, std::string> reference_error;
+  std::map<std::tuple<int, std::string>, std::uint64_t> reference;  // by (size, optics)
+  std::map<std::tuple<int, std::string>, std::string> reference_error;
 };
 
 // 64-bit FNV-1a of the mesh's points, scalars and tets, in that order.

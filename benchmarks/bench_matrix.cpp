@@ -39,7 +39,7 @@ std::vector<Combo> quick_combos() {
 
 }  // namespace
 
-std::string optics_name(const RenderOptions& o) { return "quadrature:" + std::to_string(o.quadrature_points); }
+std::string optics_name(const RenderOptions& o) { return o.optics.name(); }
 
 std::string CaseSpec::family() const {
   const RenderOptions& o = options;

@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "counters/counters_json.hpp"
+#include "counters/region_counters.hpp"
+#include "counters/thread_counters.hpp"
 #include "datasets/image_io.hpp"
 #include "zsweep/cli/commands.hpp"
 #include "zsweep/cli/frame_json.hpp"
@@ -26,8 +29,14 @@ int cmd_render(int argc, char** argv) {
       .option("threads", "N", "worker threads", "1")
       .option("allocator", "A", "pixel-list nodes: heap|pool|arena|tbb", "pool")
       .option("composite", "WHEN", "compositing trigger: target-z|every:N|end", "target-z")
-      .option("quadrature", "N", "Gauss-Legendre points per segment piece", "4")
+      .option("optics", "NAME", "segment integrator: constant|taylor[:STEPS]|linear-exact|preintegrated[:TABLE]|quadrature[:POINTS]",
+              "quadrature:4")
       .option("early-termination", "EPS", "stop a ray once its opacity reaches 1 - EPS (0: never)", "0")
+      .flag("counters", "read per-thread hardware counters (PAPI) per tile and per frame; reports why when unavailable")
+      .option("events", "LIST", "counter events (clock backend: THREAD_CPU_NS,WALL_NS)",
+              "PAPI_L1_DCM,PAPI_L2_DCM,PAPI_TLB_DM,PAPI_TOT_CYC,PAPI_TOT_INS")
+      .option("counter-backend", "B", "papi, or clock (per-thread CPU and wall time: exercises the counter path "
+              "where there is no PMU)", "papi")
       .option("repeat", "N", "render N times and report the median frame time", "1")
       .flag("check-reference", "also render the reference and report the image error against it");
   if (!args.parse(argc, argv)) return 0;
@@ -39,7 +48,7 @@ int cmd_render(int argc, char** argv) {
   o.threads = static_cast<int>(args.integer("threads", 1, 1024));
   o.allocator = parse_allocator(args.str("allocator"));
   o.trigger = CompositeTrigger::parse(args.str("composite"));
-  o.quadrature_points = static_cast<int>(args.integer("quadrature", 1, 8));
+  o.optics = OpticsSpec::parse(args.str("optics"));
   o.early_termination = args.number("early-termination");
   if (!(o.early_termination >= 0 && o.early_termination < 1))
     throw UsageError("zsweep render: --early-termination must be in [0, 1)");
@@ -52,10 +61,23 @@ int cmd_render(int argc, char** argv) {
   std::unique_ptr<FaceOctree> octree;
   if (o.algorithm == Algorithm::Tiled && o.culling == Culling::Octree)
     octree = std::make_unique<FaceOctree>(build_face_octree(s.dataset->mesh, topo));
+  // Counters are always probed so every report says whether they were available, and why not.
+  const std::string backend = args.str("counter-backend");
+  if (backend != "papi" && backend != "clock")
+    throw UsageError("zsweep render: --counter-backend must be papi or clock, got '" + backend + "'");
+  const CounterBackend kind = backend == "clock" ? CounterBackend::Clock : CounterBackend::Papi;
+  const std::string events = args.has("events") || kind == CounterBackend::Papi ? args.str("events") : "THREAD_CPU_NS,WALL_NS";
+  RegionCounters counters(args.flag_set("counters") ? CounterSpec::parse_events(events, kind)
+                                                    : CounterSpec{{}, CounterBackend::Null});
+  const TileObserver observer{&RegionCounters::tile_begin_hook, &RegionCounters::tile_end_hook, &counters};
+  if (args.flag_set("counters")) o.tile_observer = &observer;
+  FrameCounters frame_counters;
   Frame frame;
   std::vector<double> times;
   for (int r = 0; r < repeat; ++r) {
+    counters.begin_frame();
     frame = render_frame(s.scene, topo, s.camera, o, octree.get());
+    frame_counters = counters.end_frame();
     times.push_back(frame.stats.total_s);
     if (repeat > 1) std::fprintf(stderr, "\rrender: %d/%d", r + 1, repeat);
   }
@@ -78,9 +100,17 @@ int cmd_render(int argc, char** argv) {
                                {"pixels_over_1_255", d.pixels_over_1_255},
                                {"non_finite", d.non_finite}};
   }
+  j["counters"] = args.flag_set("counters")
+                      ? counters_json(counters.availability(), frame_counters.frame, frame.tiles.size())
+                      : counters_json(probe_counters(CounterSpec{}));
   if (args.has("stats")) {
     nlohmann::json full = j;
     full["tiles"] = tiles_json(frame.tiles);
+    if (counters.active()) {
+      const std::vector<TileCounters> per_tile = counters.tiles();
+      for (std::size_t i = 0; i < per_tile.size() && i < frame.tiles.size(); ++i)
+        full["tiles"][i]["counters"] = counter_values_json(per_tile[i].values);
+    }
     write_json(args.str("stats"), full);
   }
   if (args.has("out")) j["out"] = args.str("out");

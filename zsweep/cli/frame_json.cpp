@@ -11,7 +11,7 @@ nlohmann::json options_json(const RenderOptions& o) {
           {"allocator", allocator_name(o.allocator)},
           {"composite_trigger", o.trigger.name()},
           {"early_termination", o.early_termination},
-          {"optics", "quadrature:" + std::to_string(o.quadrature_points)}};
+          {"optics", o.optics.name()}};
 }
 
 static nlohmann::json counts_json(const SweepCounts& c) {

@@ -21,6 +21,7 @@ constexpr Command kCommands[] = {
     {"info", zs::cli::cmd_info, "print mesh statistics as JSON"},
     {"render", zs::cli::cmd_render, "render with the ZSWEEP sweep (original or tiled) and write stats"},
     {"reference", zs::cli::cmd_reference, "render the double-precision ground truth"},
+    {"optics", zs::cli::cmd_optics, "speed against error of every segment integrator (reports/out/optics.*)"},
     {"compare", zs::cli::cmd_compare, "compare two PFM images (max_abs, rmse, psnr, pixels_over_1_255)"},
 };
 

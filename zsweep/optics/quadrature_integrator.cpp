@@ -3,6 +3,7 @@
 #include "zsweep/optics/quadrature_integrator.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace zs {
@@ -54,6 +55,11 @@ SegmentLight QuadratureIntegrator::integrate_piece(const Optical& a, const Optic
     out.b += w * (a.b + (b.b - a.b) * u);
   }
   out.transmittance = std::exp(-0.5 * (a.kappa + b.kappa) * len);
+  // E·ℓ beyond double's range saturates instead of becoming ∞ (and NaN once composited).
+  constexpr double big = std::numeric_limits<double>::max();
+  out.r = out.r < big ? out.r : big;
+  out.g = out.g < big ? out.g : big;
+  out.b = out.b < big ? out.b : big;
   return out;
 }
 

@@ -14,8 +14,8 @@ class QuadratureIntegrator {
 
   // s0, s1: normalised scalars at the segment's front and back; length in world units.
   SegmentLight integrate(double s0, double s1, double length) const {
-    return integrate_pieces(pieces_, s0, s1, length, [this](const Optical& a, const Optical& b, double len) {
-      return integrate_piece(a, b, len);
+    return integrate_pieces(pieces_, s0, s1, length, [this](const TfPieces::Piece& p, double u0, double u1, double len) {
+      return integrate_piece(p.at(u0), p.at(u1), len);
     });
   }
   int points() const { return points_; }

@@ -4,8 +4,9 @@
 
 namespace zs {
 
-// erfcx(x) = e^{x²}·erfc(x). Relative error ≲ 1e-15 for x ≥ 0 (measured against libcerf and
-// 40-digit values in the tests). For x < 0 it is 2e^{x²} − erfcx(−x), +∞ below x ≈ −26.6.
+// erfcx(x) = e^{x²}·erfc(x). Relative error ≲ 1e-15 for x ≥ 0 (measured against 120-digit
+// values and quadrature in the tests). For x < 0 it is 2e^{x²} − erfcx(−x), +∞ below −26.6.
+// Both functions cost ~10–20 ns: a fixed polynomial (no loop), one or two divisions.
 double erfcx(double x);
 
 // Dawson's function D(x) = e^{−x²}·∫₀ˣ e^{t²} dt, odd; relative error ≲ 1e-14.

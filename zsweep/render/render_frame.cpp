@@ -7,11 +7,12 @@
 #include <limits>
 #include <stdexcept>
 #include <memory>
+#include <type_traits>
 #include <variant>
 
 #include <tbb/parallel_sort.h>
 
-#include "zsweep/optics/quadrature_integrator.hpp"
+#include "zsweep/optics/optics_spec.hpp"
 #include "zsweep/policy/adaptive_tiling.hpp"
 #include "zsweep/raster/view_setup.hpp"
 #include "zsweep/sweep/face_bins.hpp"
@@ -29,33 +30,39 @@ std::uint64_t depth_key(float depth, std::uint32_t id) {
 }
 
 // Everything one worker owns during a frame.
-template <bool Ortho, class Nodes>
+template <bool Ortho, class Nodes, class Integrator>
 struct Worker {
   Nodes nodes;
-  TileSweeper<Ortho, Nodes, QuadratureIntegrator> sweeper;
+  TileSweeper<Ortho, Nodes, Integrator> sweeper;
   std::vector<std::uint64_t> keys;
   std::vector<std::uint32_t> vertex_stamp;
   std::vector<std::uint32_t> face_stamp;  // octree culling: faces already taken for this tile
   std::vector<TileRecord> records;
   double busy_s = 0;
 
-  Worker(const QuadratureIntegrator& integrator, const Camera& camera, float opaque_below, std::size_t vertices,
+  Worker(const Integrator& integrator, const Camera& camera, float opaque_below, std::size_t vertices,
          std::size_t faces)
       : sweeper(nodes, integrator, camera, opaque_below), vertex_stamp(vertices, ~0u), face_stamp(faces, ~0u) {}
 };
 
-template <bool Ortho, class Nodes>
+template <bool Ortho, class Nodes, class Integrator>
 struct FrameSweep {
   const Scene& scene;
   const MeshTopology& topo;
   const Camera& camera;
   const RenderOptions& options;
   const ViewSetup& view;
-  const QuadratureIntegrator& integrator;
+  const Integrator& integrator;
   const FaceOctree* octree;
   Frame& frame;
 
   float opaque_below() const { return static_cast<float>(options.early_termination); }
+  void observe_begin(int worker) const {
+    if (const TileObserver* o = options.tile_observer; o && o->begin_tile) o->begin_tile(o->context, worker);
+  }
+  void observe_end(int worker, const TileRecord& rec) const {
+    if (const TileObserver* o = options.tile_observer; o && o->end_tile) o->end_tile(o->context, worker, rec);
+  }
 
   // Paper's target-z rule, or the periodic / end-only ablations, applied before each step.
   template <class Sweeper>
@@ -91,17 +98,18 @@ struct FrameSweep {
     frame.stats.cull_s = seconds_between(t_cull, Clock::now());
 
     const int threads = std::max(1, options.threads);
-    std::vector<std::unique_ptr<Worker<Ortho, Nodes>>> workers;
+    std::vector<std::unique_ptr<Worker<Ortho, Nodes, Integrator>>> workers;
     for (int w = 0; w < threads; ++w)
-      workers.push_back(std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, opaque_below(), scene.mesh->vertex_count(),
+      workers.push_back(std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, opaque_below(), scene.mesh->vertex_count(),
                                                                use_octree ? topo.face_count() : 0));
 
     const auto t_sweep = Clock::now();
     run_tiles(options.scheduler, threads, tiles.size(), [&](int w, std::size_t t) {
-      Worker<Ortho, Nodes>& me = *workers[w];
+      Worker<Ortho, Nodes, Integrator>& me = *workers[w];
       TileRecord rec;
       rec.rect = tiles[t];
       rec.worker = w;
+      observe_begin(w);
       const auto t0 = Clock::now();
       rec.start_s = seconds_between(t_sweep, t0);
       me.keys.clear();
@@ -145,6 +153,7 @@ struct FrameSweep {
       const auto t1 = Clock::now();
       rec.end_s = seconds_between(t_sweep, t1);
       me.busy_s += seconds_between(t0, t1);
+      observe_end(w, rec);
       me.records.push_back(rec);
     });
     frame.stats.sweep_s = seconds_between(t_sweep, Clock::now());
@@ -153,7 +162,8 @@ struct FrameSweep {
 
   void run_original() {
     const TetMesh& mesh = *scene.mesh;
-    auto worker = std::make_unique<Worker<Ortho, Nodes>>(integrator, camera, opaque_below(), 0, 0);
+    auto worker = std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, opaque_below(), 0, 0);
+    observe_begin(0);
     const auto t_sweep = Clock::now();
     TileRecord rec;
     rec.rect = {0, 0, camera.width(), camera.height()};
@@ -193,14 +203,15 @@ struct FrameSweep {
     rec.candidate_faces = topo.face_count();
     rec.end_s = seconds_between(t_sweep, Clock::now());
     worker->busy_s = rec.end_s;
+    observe_end(0, rec);
     worker->records.push_back(rec);
     frame.stats.sweep_s = rec.end_s;
-    std::vector<std::unique_ptr<Worker<Ortho, Nodes>>> workers;
+    std::vector<std::unique_ptr<Worker<Ortho, Nodes, Integrator>>> workers;
     workers.push_back(std::move(worker));
     merge(workers);
   }
 
-  void merge(std::vector<std::unique_ptr<Worker<Ortho, Nodes>>>& workers) {
+  void merge(std::vector<std::unique_ptr<Worker<Ortho, Nodes, Integrator>>>& workers) {
     FrameStats& s = frame.stats;
     s.threads = static_cast<int>(workers.size());
     for (auto& w : workers) {
@@ -235,18 +246,20 @@ struct FrameSweep {
 };
 
 template <bool Ortho>
-void sweep_with_nodes(const Scene& scene, const MeshTopology& topo, const Camera& camera, const RenderOptions& options,
-                      const ViewSetup& view, const QuadratureIntegrator& integrator, const FaceOctree* octree,
-                      Frame& frame) {
-  // One dispatch per frame: each allocator policy gets its own instantiation of the sweep.
+void sweep_with_policies(const Scene& scene, const MeshTopology& topo, const Camera& camera,
+                         const RenderOptions& options, const ViewSetup& view, const FaceOctree* octree, Frame& frame) {
+  // One dispatch per frame: each allocator × integrator pair gets its own instantiation of
+  // the sweep, so the per-pixel and per-segment code calls both directly.
+  const AnyIntegrator integrator = make_integrator(scene.tf, options.optics);
   std::visit(
-      [&](auto proto) {
+      [&](auto proto, const auto& integ) {
         using Nodes = decltype(proto);
-        FrameSweep<Ortho, Nodes> sweep{scene, topo, camera, options, view, integrator, octree, frame};
+        using Integrator = std::decay_t<decltype(integ)>;
+        FrameSweep<Ortho, Nodes, Integrator> sweep{scene, topo, camera, options, view, integ, octree, frame};
         if (options.algorithm == Algorithm::Original) sweep.run_original();
         else sweep.run_tiled();
       },
-      make_node_allocator(options.allocator));
+      make_node_allocator(options.allocator), integrator);
 }
 
 Frame render_frame_in_arena(const Scene& scene, const MeshTopology& topo, const Camera& camera,
@@ -257,9 +270,8 @@ Frame render_frame_in_arena(const Scene& scene, const MeshTopology& topo, const 
   const ViewSetup view = make_view_setup(scene, topo, camera);
   frame.stats.setup_s = seconds_between(t0, Clock::now());
   frame.stats.empty_faces = view.empty_faces;
-  const QuadratureIntegrator integrator(scene.tf, options.quadrature_points);
-  if (camera.orthographic()) sweep_with_nodes<true>(scene, topo, camera, options, view, integrator, octree, frame);
-  else sweep_with_nodes<false>(scene, topo, camera, options, view, integrator, octree, frame);
+  if (camera.orthographic()) sweep_with_policies<true>(scene, topo, camera, options, view, octree, frame);
+  else sweep_with_policies<false>(scene, topo, camera, options, view, octree, frame);
   frame.stats.total_s = seconds_between(t0, Clock::now());
   return frame;
 }

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "zsweep/optics/optics_spec.hpp"
 #include "zsweep/policy/node_allocator.hpp"
 #include "zsweep/policy/scheduler.hpp"
 #include "zsweep/policy/tile_cost.hpp"
@@ -11,6 +12,16 @@
 #include "zsweep/sweep/composite_trigger.hpp"
 
 namespace zs {
+
+struct TileRecord;
+
+// Called once per tile on the worker that sweeps it, outside every per-pixel loop: how
+// per-thread hardware counters (counters/, which the core must not depend on) see the tiles.
+struct TileObserver {
+  void (*begin_tile)(void* context, int worker) = nullptr;
+  void (*end_tile)(void* context, int worker, const TileRecord& record) = nullptr;
+  void* context = nullptr;
+};
 
 enum class Algorithm { Original, Tiled };
 enum class Culling { Bins, Octree };
@@ -29,9 +40,10 @@ struct RenderOptions {
   int threads = 1;
   AllocatorKind allocator = AllocatorKind::Pool;
   CompositeTrigger trigger;
-  int quadrature_points = 4;
+  OpticsSpec optics;
   // Early ray termination: stop once accumulated opacity ≥ 1 − ε (ε = 0: never).
   double early_termination = 0;
+  const TileObserver* tile_observer = nullptr;
 };
 
 }  // namespace zs

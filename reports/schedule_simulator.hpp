@@ -1,0 +1,42 @@
+// The scheduling simulator: replays one measured run's per-tile costs on p virtual processors
+// under each scheduler's rule, predicting makespan, speedup, efficiency and load imbalance.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "zsweep/policy/scheduler.hpp"
+
+namespace zs::reports {
+
+// Overheads the tile costs do not contain. All default to zero (the pure scheduling rule).
+struct SimParams {
+  double grab_s = 0;   // dynamic: one fetch_add on the shared tile counter; work-stealing: one task pop
+  double steal_s = 0;  // work-stealing: one steal attempt, whether it finds work or not
+  std::uint64_t seed = 1;  // work-stealing: victim choice (same seed, same schedule)
+};
+
+struct SimTile {
+  int processor = 0;
+  double start_s = 0, end_s = 0;
+};
+
+struct SimResult {
+  SchedulerKind scheduler = SchedulerKind::Static;
+  int processors = 1;
+  double work_s = 0;      // sum of the tile costs: T_1, the sequential sweep the costs came from
+  double makespan_s = 0;  // T_p: when the last processor is done
+  double speedup = 0, efficiency = 0;
+  double imbalance = 0;         // zs::load_imbalance over busy_s
+  std::vector<double> busy_s;   // per processor: tile time only, as the renderer's worker_busy_s
+  std::vector<SimTile> tiles;   // per tile, in the order given
+  std::uint64_t steals = 0, failed_steals = 0;  // work-stealing only
+};
+
+// `tile_s` holds each tile's cost in the scheduler's tile order (tile t is the t-th handed
+// out: row-major for uniform tilings, costliest first for adaptive). Throws std::invalid_argument
+// for processors < 1 or a negative or non-finite cost.
+SimResult simulate_schedule(SchedulerKind scheduler, const std::vector<double>& tile_s, int processors,
+                            const SimParams& params = {});
+
+}  // namespace zs::reports

@@ -1,0 +1,147 @@
+// The report schema: every kind's writer output validates, and hand-broken reports (a missing
+// key, a wrong type, a wrong version or kind) fail with a message naming the key.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+
+#include "reports/report_blocks.hpp"
+#include "reports/report_schema.hpp"
+#include "test_support.hpp"
+
+using namespace zs;
+using namespace zs::reports;
+using nlohmann::json;
+
+namespace {
+
+Frame small_frame() {
+  Frame f;
+  f.stats.threads = 2;
+  f.stats.sweep_s = 0.5;
+  f.stats.total_s = 0.75;
+  f.stats.worker_busy_s = {0.5, 0.25};
+  TileRecord a, b;
+  a.rect = {0, 0, 2, 2};
+  a.end_s = 0.5;
+  b.rect = {2, 0, 4, 2};
+  b.worker = 1;
+  b.end_s = 0.25;
+  f.tiles = {a, b};
+  return f;
+}
+
+json frame_report() {
+  ImageError err{"1-thread original", {}};
+  err.diff.psnr = std::numeric_limits<double>::infinity();  // bitwise equal
+  return make_report("frame", current_context("zsweep_tests"), inputs_json("cube:4", camera_json({}), {{"threads", 2}}),
+                     frame_results(small_frame(), &err));
+}
+
+// True when some problem mentions `needle` (a key's path).
+bool mentions(const std::vector<std::string>& problems, const std::string& needle) {
+  return std::any_of(problems.begin(), problems.end(), [&](const std::string& p) { return p.find(needle) != std::string::npos; });
+}
+
+}  // namespace
+
+TEST_CASE("report schema: the envelope and context", "[reports]") {
+  const json r = frame_report();
+  REQUIRE(r["schema_version"] == kSchemaVersion);
+  REQUIRE(r["kind"] == "frame");
+  REQUIRE(r["context"]["machine"]["cores"].get<int>() >= 1);
+  REQUIRE_FALSE(r["context"]["git_revision"].get<std::string>().empty());
+  REQUIRE(r["context"]["command"] == "zsweep_tests");
+  REQUIRE(r["counters"]["available"] == false);
+  REQUIRE_FALSE(r["counters"]["reason"].get<std::string>().empty());
+  REQUIRE(r["results"]["totals"]["load_imbalance"] == Approx(1.0 - 0.375 / 0.5));
+  REQUIRE(r["results"]["tiles"][1]["worker"] == 1);
+  REQUIRE(r["results"]["error"]["psnr"] == "inf");
+  REQUIRE(validate_report(r).empty());
+  REQUIRE_THROWS_WITH(make_report("bogus", current_context(), {}, {}), Catch::Contains("frame") && Catch::Contains("bogus"));
+}
+
+TEST_CASE("report schema: every kind's writer output validates", "[reports]") {
+  const ReportContext ctx = current_context();
+  const json inputs = inputs_json("post", camera_json({}), json::object());
+  const CounterStatus counters{true, "PAPI 7.0.0: PAPI_L2_DCM, PAPI_L2_DCA"};
+
+  const std::vector<double> cost{0.5, 0.25, 0.25, 0.125};
+  SimParams params;
+  std::vector<SimResult> sims;
+  for (SchedulerKind k : {SchedulerKind::Static, SchedulerKind::Dynamic, SchedulerKind::WorkStealing})
+    for (int p : {1, 2, 64}) sims.push_back(simulate_schedule(k, cost, p, params));
+  ScalingPoint simulated = scaling_point(1, 0.25, 4, {0.25, 0.25, 0.25, 0.25});
+  simulated.simulated = true;
+  SimulatorCheck check;
+  check.simulation = sims[1];
+
+  const json reports[] = {
+      make_report("scaling", ctx, inputs, scaling_results(1.0, {scaling_point(1, 1, 1, {1}), scaling_point(1, 0.5, 2, {0.5, 0.4}), simulated})),
+      make_report("simulation", ctx, inputs, simulation_results(sims, params), counters),
+      make_report("simulator-check", ctx, inputs, simulator_check_results({check}, params)),
+      make_report("optics", ctx, inputs,
+                  {{"rows", {{{"integrator", "taylor:2"}, {"time_s", 0.1}, {"error", error_json({"quadrature:8", {}})}}}}}),
+      make_report("cache-profile", ctx, inputs,
+                  {{"rows", {{{"tiling", "16x16"}, {"time_s", 0.1}, {"l2_miss_rate", nullptr}},
+                             {{"tiling", "8x8"}, {"time_s", 0.1}, {"l2_miss_rate", 0.02}}}}})};
+  for (const json& r : reports) {
+    INFO(r.dump(1));
+    REQUIRE(validate_report(r).empty());
+  }
+  REQUIRE(reports[1]["results"]["points"].size() == 9);
+  REQUIRE(reports[1]["results"]["tile_count"] == 4);
+  REQUIRE(reports[0]["results"]["points"][2]["source"] == "simulated");
+}
+
+TEST_CASE("report schema: broken reports fail naming the key", "[reports]") {
+  const json good = frame_report();
+  auto broken = [&](auto edit) {
+    json r = good;
+    edit(r);
+    return validate_report(r);
+  };
+  SECTION("missing keys") {
+    REQUIRE(mentions(broken([](json& r) { r.erase("counters"); }), "counters: missing"));
+    REQUIRE(mentions(broken([](json& r) { r["counters"].erase("reason"); }), "counters.reason: missing"));
+    REQUIRE(mentions(broken([](json& r) { r["context"]["machine"].erase("cores"); }), "context.machine.cores: missing"));
+    REQUIRE(mentions(broken([](json& r) { r["inputs"].erase("dataset"); }), "inputs.dataset"));
+    REQUIRE(mentions(broken([](json& r) { r["results"]["tiles"][1].erase("seconds"); }), "results.tiles[1].seconds: missing"));
+    REQUIRE(mentions(broken([](json& r) { r["results"]["totals"].erase("sweep_s"); }), "results.totals.sweep_s"));
+    REQUIRE(mentions(broken([](json& r) { r["results"]["error"].erase("reference"); }), "results.error.reference"));
+  }
+  SECTION("wrong types") {
+    REQUIRE(broken([](json& r) { r["context"]["machine"]["cores"] = "two"; }) ==
+            std::vector<std::string>{"context.machine.cores: expected integer, got string"});
+    REQUIRE(mentions(broken([](json& r) { r["counters"]["available"] = 1; }), "counters.available: expected boolean"));
+    REQUIRE(mentions(broken([](json& r) { r["results"]["totals"]["worker_busy_s"][0] = "x"; }),
+                     "results.totals.worker_busy_s[0]: expected number"));
+    REQUIRE(mentions(broken([](json& r) { r["results"]["tiles"][0]["rect"] = {0, 0, 1}; }), "results.tiles[0].rect"));
+    REQUIRE(mentions(broken([](json& r) { r["results"]["error"]["psnr"] = "big"; }), "results.error.psnr"));
+    REQUIRE(mentions(broken([](json& r) { r["results"] = json::array(); }), "results: expected object"));
+  }
+  SECTION("version and kind") {
+    REQUIRE(mentions(broken([](json& r) { r["schema_version"] = kSchemaVersion + 1; }), "schema_version: expected 1"));
+    REQUIRE(mentions(broken([](json& r) { r["kind"] = "poster"; }), "kind: 'poster' is not one of"));
+    // Same results under another kind: that kind's required keys are named.
+    REQUIRE(mentions(broken([](json& r) { r["kind"] = "scaling"; }), "results.t1_s: missing"));
+  }
+  REQUIRE(validate_report(json::array()) == std::vector<std::string>{"(root): expected object, got array"});
+}
+
+TEST_CASE("report schema: the writer refuses invalid reports and writes valid ones", "[reports]") {
+  const auto dir = test::scratch_dir("report-schema");
+  const std::string path = (dir / "sub" / "frame.json").string();
+  write_report(path, frame_report());
+  std::ifstream in(path);
+  const json back = json::parse(in);
+  REQUIRE(validate_report(back).empty());
+  REQUIRE(back["kind"] == "frame");
+  REQUIRE(back["results"]["tiles"].size() == 2);
+
+  json bad = frame_report();
+  bad["inputs"]["camera"] = 3;
+  REQUIRE_THROWS_WITH(write_report((dir / "bad.json").string(), bad), Catch::Contains("inputs.camera: expected object"));
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,65 @@
+// LinearExactIntegrator: the segment integral in closed form for E and κ linear on each piece
+// between knots (shared/OPTICS.md), exact to ≤ 2e-10 relative for every finite input.
+#pragma once
+
+#include <limits>
+
+#include "zsweep/optics/linear_piece_weights.hpp"
+#include "zsweep/optics/optical_model.hpp"
+#include "zsweep/optics/tf_pieces.hpp"
+#include "zsweep/optics/transfer_function.hpp"
+
+namespace zs {
+
+// All in double: the common case (piece depth ≤ ¼) is a 15-term series and a polynomial
+// e^{−σ/2}, no call and no division; float would save nothing in this scalar code (same
+// latency and µop count as double on x86 without vectorisation) and cost the 1e-6 bound its
+// margin. Deeper pieces take the closed forms of linear_piece_weights.cpp (two calls, a sqrt,
+// an exp and two erfcx or Dawson evaluations: ~45 ns a segment on the "dense" TF).
+// Pieces deeper than 10⁴ are cut where their depth reaches 800: what lies behind
+// is dimmed by e^{−800}, below double's range, and the cut keeps every argument finite even
+// when κ·ℓ overflows. Results saturate at the largest double (E·ℓ can overflow).
+class LinearExactIntegrator {
+ public:
+  explicit LinearExactIntegrator(const TransferFunction& tf) : pieces_(tf) {}
+
+  // s0, s1: normalised scalars at the segment's front and back; length in world units.
+  // Const, thread-safe, allocation-free.
+  SegmentLight integrate(double s0, double s1, double length) const {
+    return integrate_pieces(pieces_, s0, s1, length, [](const TfPieces::Piece& p, double u0, double u1, double len) {
+      return piece(p, u0, u1, len);
+    });
+  }
+
+  // The stretch of piece p from u0 (front) to u1 (back), world length len.
+  static SegmentLight piece(const TfPieces::Piece& p, double u0, double u1, double len) {
+    const double v0 = 1 - u0, v1 = 1 - u1;
+    const double x = p.kappa(u0) * len, y = p.kappa(u1) * len;
+    const double sum = x + y;
+    if (!(sum <= 0.5)) return deeper_piece(p.at(u0), p.at(u1), len);
+    // quarter_depth_weights inlined, then E₀W₀ + E₁W₁ = lo·((1−u₀)W₀ + (1−u₁)W₁) + hi·(u₀W₀ + u₁W₁)
+    // with lo, hi the piece's knot values: the end emissions are never formed, every term is
+    // ≥ 0 (no cancellation, no ∞ − ∞), and the only clamp is minsd against overflow (E·ℓ beyond
+    // ~1e307 saturates). Branch-free on purpose: a data-dependent clamp (v > 0 ? v : 0) cost
+    // 7 ns a segment in mispredictions.
+    const CentredSeries s = centred_series_quarter(sum, y - x);
+    const double h = exp_neg_small(0.25 * sum), hl = 0.5 * h * len;
+    const double w0 = hl * (s.a0 + y * s.q), w1 = hl * (s.a0 - x * s.q);
+    const double wl = v0 * w0 + v1 * w1, wh = u0 * w0 + u1 * w1;
+    auto channel = [&](double lo, double hi) {
+      const double v = lo * wl + hi * wh;
+      return v < kBig ? v : kBig;
+    };
+    return {channel(p.lo.r, p.hi.r), channel(p.lo.g, p.hi.g), channel(p.lo.b, p.hi.b), h * h};
+  }
+
+ private:
+  static constexpr double kMaxDepth = 1e4;
+  static constexpr double kBig = std::numeric_limits<double>::max();
+  // σ > 1/4: linear_piece_weights_general, or the cut when σ > kMaxDepth.
+  static SegmentLight deeper_piece(const Optical& front, const Optical& back, double len);
+
+  TfPieces pieces_;
+};
+
+}  // namespace zs
