@@ -2,6 +2,7 @@
 // case's thread count, then counters (rates over real time, per-frame averages, peaks).
 #include "bench_cases.hpp"
 
+#include "counters/region_counters.hpp"
 #include "zsweep/render/render_frame.hpp"
 
 #include <algorithm>
@@ -78,6 +79,13 @@ void run_case(benchmark::State& state, CaseState& cs, DatasetCache& cache, Basel
     return;
   }
 
+  // Hardware counters per frame where the machine has them (the context says why not).
+  static RegionCounters counters{CounterSpec{}};
+  const TileObserver observer{&RegionCounters::tile_begin_hook, &RegionCounters::tile_end_hook, &counters};
+  RenderOptions timed = o;
+  if (counters.active()) timed.tile_observer = &observer;
+  CounterValues counted;
+
   double seconds = 0, imbalance = 0, entries = 0, passes = 0;
   std::uint32_t peak_length = 0;
   std::size_t peak_bytes = 0;
@@ -85,7 +93,9 @@ void run_case(benchmark::State& state, CaseState& cs, DatasetCache& cache, Basel
     const auto t0 = Clock::now();
     Frame frame;
     try {
-      frame = render_frame(d.scene, *d.topo, camera, o, d.octree.get());
+      counters.begin_frame();
+      frame = render_frame(d.scene, *d.topo, camera, timed, d.octree.get());
+      accumulate_counter_values(counted, counters.end_frame().frame);
     } catch (const std::exception& e) {
       ++g_failed;
       state.SkipWithError((std::string("render failed: ") + e.what()).c_str());
@@ -116,6 +126,7 @@ void run_case(benchmark::State& state, CaseState& cs, DatasetCache& cache, Basel
   state.counters["composite_passes"] = Counter(passes, Counter::kAvgIterations);
   state.counters["peak_list_length"] = peak_length;
   state.counters["peak_list_bytes"] = static_cast<double>(peak_bytes);
+  for (const auto& [event, value] : counted) state.counters[event] = Counter(static_cast<double>(value), Counter::kAvgIterations);
 
   const double frame_s = seconds / static_cast<double>(iters);
   auto& base = baselines.seconds_frames[spec.family()];

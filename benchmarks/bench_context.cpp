@@ -14,6 +14,8 @@
 #include <papi.h>
 #endif
 
+#include "counters/thread_counters.hpp"
+
 #include "bench_scene.hpp"
 #include "datasets/data_dir.hpp"
 
@@ -73,7 +75,7 @@ std::string papi_version() {
 #else
   const std::string found = ZS_BENCH_PAPI_PKG_VERSION;
   return found.empty() ? "not built (PAPI not found)"
-                       : "not built (PAPI " + found + " found by pkg-config; the counters library has no PAPI backend yet)";
+                       : "not built (PAPI " + found + " found by pkg-config but not linked)";
 #endif
 }
 
@@ -97,7 +99,9 @@ void add_context(const BenchSelection& sel, const DatasetCache& cache) {
   AddCustomContext("zsweep_tbb_version", std::string(TBB_VERSION_STRING) + " (compiled), " + TBB_runtime_version() +
                                              " (runtime)");
   AddCustomContext("zsweep_papi_version", papi_version());
-  AddCustomContext("zsweep_hardware_counters", "unavailable: hardware counters not yet implemented (see issue 5)");
+  const CounterAvailability counters = probe_counters(CounterSpec{});
+  AddCustomContext("zsweep_hardware_counters",
+                   counters.available ? "available (" + counters.source + ")" : "unavailable: " + counters.reason);
   AddCustomContext("zsweep_cores", std::to_string(std::thread::hardware_concurrency()));
   AddCustomContext("zsweep_threads_swept", join(sel.threads));
   AddCustomContext("zsweep_sizes", join(sel.sizes));
