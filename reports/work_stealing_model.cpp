@@ -1,17 +1,5 @@
 // Event-driven model of tbb::parallel_for(blocked_range(0, n, 1), body, simple_partitioner())
 // on p workers: recursive halving into per-worker deques, owners pop newest, thieves steal oldest.
-//
-// The model, step by step (see reports/README.md, "Work-stealing model"):
-//  - Worker 0 (the thread that calls parallel_for) starts with the whole range at time 0.
-//  - Starting a range [b, e) splits it down to one tile, as simple_partitioner does with grain
-//    1: each split keeps the left half [b, m), m = b + (e − b)/2, and pushes the right half
-//    [m, e) onto the worker's own deque. The worker then runs tile b (after grab_s).
-//  - A worker that finishes a tile pops the newest range from its own deque (LIFO).
-//  - A worker with an empty deque steals: it picks a victim uniformly among the other workers
-//    (oneTBB's rule, from a seeded mt19937_64) and, if the victim's deque is not empty, takes
-//    the oldest range — the largest, nearest the root — and starts it steal_s later. A failed
-//    attempt costs steal_s too. When every deque is empty the thief waits for the next push.
-// Events at the same time run in the order they were scheduled, so a seed fixes the schedule.
 #include "reports/work_stealing_model.hpp"
 
 #include <algorithm>
@@ -38,6 +26,17 @@ struct Later {
   bool operator()(const Event& a, const Event& b) const { return a.t != b.t ? a.t > b.t : a.seq > b.seq; }
 };
 
+// The model, step by step (reports/README.md, "Work-stealing model", says why):
+//  - Worker 0 (the thread that calls parallel_for) starts with the whole range at time 0.
+//  - Starting a range [b, e) splits it down to one tile, as simple_partitioner does with grain
+//    1: each split keeps the left half [b, m), m = b + (e − b)/2, and pushes the right half
+//    [m, e) onto the worker's own deque. The worker then runs tile b (after grab_s).
+//  - A worker that finishes a tile pops the newest range from its own deque (LIFO).
+//  - A worker with an empty deque steals: it picks a victim uniformly among the other workers
+//    (oneTBB's rule, from a seeded mt19937_64) and, if the victim's deque is not empty, takes
+//    the oldest range — the largest, nearest the root — and starts it steal_s later. A failed
+//    attempt costs steal_s too. When every deque is empty the thief waits for the next push.
+// Events at the same time run in the order they were scheduled, so a seed fixes the schedule.
 class StealModel {
  public:
   StealModel(const std::vector<double>& cost, int workers, const SimParams& params, SimResult& result)

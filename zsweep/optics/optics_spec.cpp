@@ -36,8 +36,9 @@ OpticsSpec OpticsSpec::parse(const std::string& text) {
     const char* b = text.data() + base.size() + 1;
     const char* e = text.data() + text.size();
     const auto r = std::from_chars(b, e, value);
+    const int lo = k.kind == Kind::Preintegrated ? 2 : 1;
     const int hi = k.kind == Kind::Quadrature ? 8 : 4096;
-    if (k.default_parameter != 0 && r.ec == std::errc() && r.ptr == e && value >= 1 && value <= hi) {
+    if (k.default_parameter != 0 && r.ec == std::errc() && r.ptr == e && value >= lo && value <= hi) {
       spec.parameter = value;
       return spec;
     }
