@@ -30,7 +30,7 @@ int cmd_render(int argc, char** argv) {
       .option("allocator", "A", "pixel-list nodes: heap|pool|arena|tbb", "pool")
       .option("composite", "WHEN", "compositing trigger: target-z|every:N|end", "target-z")
       .option("optics", "NAME", "segment integrator: constant|taylor[:STEPS]|linear-exact|preintegrated[:TABLE]|quadrature[:POINTS]",
-              "quadrature:4")
+              "linear-exact")
       .option("early-termination", "EPS", "stop a ray once its opacity reaches 1 - EPS (0: never)", "0")
       .flag("counters", "read per-thread hardware counters (PAPI) per tile and per frame; reports why when unavailable")
       .option("events", "LIST", "counter events (clock backend: THREAD_CPU_NS,WALL_NS)",

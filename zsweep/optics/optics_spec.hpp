@@ -15,8 +15,11 @@
 namespace zs {
 
 struct OpticsSpec {
-  enum class Kind { Constant, Taylor, LinearExact, Preintegrated, Quadrature } kind = Kind::Quadrature;
-  int parameter = 4;  // taylor: sub-steps; preintegrated: table size; quadrature: points
+  // The default: exact for linear E and κ (≤ 1e-10 relative per segment, see
+  // reports/results/optics.md) and the fastest integrator that is, so images reach the
+  // reference to within the geometry's own error.
+  enum class Kind { Constant, Taylor, LinearExact, Preintegrated, Quadrature } kind = Kind::LinearExact;
+  int parameter = 0;  // taylor: sub-steps; preintegrated: table size; quadrature: points
 
   // "constant", "taylor[:STEPS]", "linear-exact", "preintegrated[:N]", "quadrature[:N]";
   // throws listing the valid names.
