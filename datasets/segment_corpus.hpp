@@ -11,8 +11,9 @@ struct SegmentCase {
   double s0, s1, length;
 };
 
-// Scalars uniform in [0,1] with a fifth of the segments at constant scalar (s0 = s1, as in
-// the large constant regions of SPX), lengths uniform in [0, max_length].
+// Front scalars uniform in [0,1]; a fifth of the segments at constant scalar (s0 = s1, as in
+// the large constant regions of SPX), the rest changing s by at most ±0.05; lengths uniform
+// in [0, max_length].
 std::vector<SegmentCase> typical_segments(std::size_t n, double max_length, std::uint64_t seed = 1);
 
 }  // namespace zs

@@ -83,7 +83,7 @@ std::string fmt(const char* f, double v) {
 std::string optics_markdown(const nlohmann::json& r, const std::string& plot_cmd) {
   std::string md = "# Segment integrators: speed against error\n\n";
   md += "Transfer function: " + r["transfer_function"].get<std::string>() + ". Corpus: " +
-        std::to_string(r["corpus"]["segments"].get<std::size_t>()) + " seeded segments, lengths up to 0.05 diagonal; reference: " +
+        std::to_string(r["corpus"]["segments"].get<std::size_t>()) + " seeded segments, lengths up to 0.05 diagonal, scalar change up to 0.05; reference: " +
         r["corpus"]["reference"].get<std::string>() + ". Errors: " + r["error_metric"].get<std::string>() + ".\n\n";
   md += "Default integrator: **" + r["default_optics"].get<std::string>() + "**.\n\n";
   md += "| optics | ns/segment | corpus max abs | corpus RMS | worst image max abs | Pareto |\n|---|---|---|---|---|---|\n";
@@ -91,10 +91,11 @@ std::string optics_markdown(const nlohmann::json& r, const std::string& plot_cmd
     md += "| " + s["optics"].get<std::string>() + " | " + fmt("%.1f", s["ns_per_segment"].get<double>()) + " | " +
           fmt("%.2e", s["corpus_max_abs"].get<double>()) + " | " + fmt("%.2e", s["corpus_rms"].get<double>()) + " | " +
           fmt("%.2e", s["image_max_abs"].get<double>()) + " | " + (s["pareto"].get<bool>() ? "yes" : "") + " |\n";
-  md += "\n| dataset | size | optics | early termination | frame s | max abs | RMSE | pixels > 1/255 |\n|---|---|---|---|---|---|---|---|\n";
+  md += "\n| dataset | size | optics | TF | early termination | frame s | max abs | RMSE | pixels > 1/255 |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& im : r["images"])
     md += "| " + im["dataset"].get<std::string>() + (im["stand_in"].get<bool>() ? " (generated stand-in)" : "") + " | " +
           std::to_string(im["size"].get<int>()) + " | " + im["optics"].get<std::string>() + " | " +
+          (im.contains("transfer_function") ? im["transfer_function"].get<std::string>() : std::string("default")) + " | " +
           (im.contains("early_termination") ? fmt("%g", im["early_termination"].get<double>()) : std::string("0")) + " | " +
           fmt("%.3f", im["frame_s"].get<double>()) + " | " + fmt("%.2e", im["max_abs"].get<double>()) + " | " +
           fmt("%.2e", im["rmse"].get<double>()) + " | " + std::to_string(im["pixels_over_1_255"].get<std::size_t>()) + " |\n";
@@ -206,15 +207,19 @@ int cmd_optics(int argc, char** argv) {
                         {"non_finite", e.non_finite}});
       std::fprintf(stderr, "optics: %s %s max_abs %.2e\n", name.c_str(), kSettings[i].c_str(), e.max_abs);
     }
-    // Early ray termination with the default integrator: its effect on error and time.
-    for (double eps : {1e-3, 1e-2}) {
+    // Early ray termination with the default integrator, on the saturating `dense` TF where
+    // rays do become opaque: its effect on error and time.
+    const Scene dense = make_scene(d.mesh, builtin_transfer_function("dense"), LengthUnit::Diagonal);
+    const Image dense_ref = render_reference(dense, camera, ro);
+    for (double eps : {0.0, 1e-3, 1e-2}) {
       RenderOptions o;
       o.threads = threads;
       o.early_termination = eps;
-      const Frame f = render_frame(scene, topo, camera, o);
-      const ImageDiff e = compare_images(f.image, ref);
+      const Frame f = render_frame(dense, topo, camera, o);
+      const ImageDiff e = compare_images(f.image, dense_ref);
       images.push_back({{"dataset", name},     {"stand_in", !have_data}, {"size", size},
-                        {"optics", o.optics.name()}, {"early_termination", eps}, {"frame_s", f.stats.total_s},
+                        {"optics", o.optics.name()}, {"transfer_function", "dense"}, {"early_termination", eps},
+                        {"frame_s", f.stats.total_s}, {"entries_terminated", f.stats.counts.entries_terminated},
                         {"max_abs", e.max_abs}, {"rmse", e.rmse},     {"pixels_over_1_255", e.pixels_over_1_255},
                         {"non_finite", e.non_finite}});
     }
@@ -239,7 +244,7 @@ int cmd_optics(int argc, char** argv) {
                                  {"kind", "optics"},
                                  {"default_optics", RenderOptions{}.optics.name()},
                                  {"transfer_function", "default (built-in, absorbing), per bounding-box diagonal"},
-                                 {"corpus", {{"segments", n}, {"max_length", 0.05}, {"seed", 7},
+                                 {"corpus", {{"segments", n}, {"max_length", 0.05}, {"seed", 7}, {"max_scalar_change", 0.05},
                                              {"reference", "reference_segment, adaptive Gauss-Kronrod, rel 1e-12"}}},
                                  {"error_metric", "max abs and RMS over r, g, b and transmittance; images: over RGBA"},
                                  {"settings", settings},
