@@ -8,7 +8,7 @@ if(ZS_BENCH_SOURCES)
   get_directory_property(ZS_BENCH_OPTIONS COMPILE_OPTIONS)
   list(JOIN ZS_BENCH_OPTIONS " " ZS_BENCH_OPTIONS)
   string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ZS_BENCH_CONFIG}} ${ZS_BENCH_OPTIONS}" ZS_BENCH_FLAGS)
-  target_compile_definitions(zsweep_bench PRIVATE ZS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  target_compile_definitions(zsweep_bench PRIVATE
                              ZS_BENCH_CXX_FLAGS="${ZS_BENCH_FLAGS}" ZS_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                              ZS_BENCH_PAPI_PKG_VERSION="${PAPI_VERSION}")
 endif()

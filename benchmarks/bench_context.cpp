@@ -1,4 +1,4 @@
-// Gathers the report context: git revision at run time (guarded popen), build facts from
+// Gathers the report context: git revision and compiler (reports/report_context), build facts from
 // compile definitions set in benchmarks/CMakeLists.txt, oneTBB/PAPI versions, dataset hashes.
 #include "bench_context.hpp"
 
@@ -15,13 +15,11 @@
 #endif
 
 #include "counters/thread_counters.hpp"
+#include "reports/report_context.hpp"
 
 #include "bench_scene.hpp"
 #include "datasets/data_dir.hpp"
 
-#ifndef ZS_BENCH_SOURCE_DIR
-#define ZS_BENCH_SOURCE_DIR ""
-#endif
 #ifndef ZS_BENCH_CXX_FLAGS
 #define ZS_BENCH_CXX_FLAGS "unknown"
 #endif
@@ -34,39 +32,6 @@
 
 namespace zs::bench {
 namespace {
-
-// First line of a shell command's output, or "" when it cannot run or prints nothing.
-std::string first_line(const std::string& command) {
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return {};
-  std::string out;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int rc = pclose(p);
-  if (rc != 0) return {};
-  const std::size_t nl = out.find('\n');
-  return nl == std::string::npos ? out : out.substr(0, nl);
-}
-
-std::string git_revision() {
-  const std::string dir = ZS_BENCH_SOURCE_DIR;
-  if (dir.empty() || dir.find('\'') != std::string::npos) return "unknown (source directory not known)";
-  const std::string git = "git -C '" + dir + "' ";
-  const std::string head = first_line(git + "rev-parse HEAD 2>/dev/null");
-  if (head.empty()) return "unknown (git rev-parse failed in " + dir + ")";
-  const std::string dirty = first_line(git + "status --porcelain --untracked-files=no 2>/dev/null");
-  return head + (dirty.empty() ? "" : " (with uncommitted changes)");
-}
-
-std::string compiler() {
-#if defined(__clang__)
-  return std::string("clang ") + __clang_version__;
-#elif defined(__GNUC__)
-  return std::string("gcc ") + __VERSION__;
-#else
-  return "unknown";
-#endif
-}
 
 std::string papi_version() {
 #ifdef ZS_HAVE_PAPI
@@ -92,8 +57,9 @@ std::string join(const std::vector<int>& v) {
 
 void add_context(const BenchSelection& sel, const DatasetCache& cache) {
   using benchmark::AddCustomContext;
-  AddCustomContext("zsweep_git_revision", git_revision());
-  AddCustomContext("zsweep_compiler", compiler());
+  const reports::ReportContext ctx = reports::current_context();
+  AddCustomContext("zsweep_git_revision", ctx.git_revision);
+  AddCustomContext("zsweep_compiler", ctx.compiler);
   AddCustomContext("zsweep_cxx_flags", ZS_BENCH_CXX_FLAGS);
   AddCustomContext("zsweep_build_type", ZS_BENCH_BUILD_TYPE);
   AddCustomContext("zsweep_tbb_version", std::string(TBB_VERSION_STRING) + " (compiled), " + TBB_runtime_version() +
