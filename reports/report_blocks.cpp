@@ -77,7 +77,9 @@ json scaling_results(double t1_s, const std::vector<ScalingPoint>& points) {
 }
 
 namespace {
-json params_json(const SimParams& p) { return {{"grab_s", p.grab_s}, {"steal_s", p.steal_s}, {"seed", p.seed}}; }
+json params_json(const SimParams& p) {
+  return {{"grab_s", p.grab_s}, {"steal_s", p.steal_s}, {"seed", p.seed}, {"speed", p.speed}};
+}
 }  // namespace
 
 json simulation_results(const std::vector<SimResult>& runs, const SimParams& params) {

@@ -113,6 +113,7 @@ class Checker {
     if (const json* p = field(results, at, "params", Type::Object)) {
       fields(*p, at + ".params", {"grab_s", "steal_s"}, Type::Number);
       field(*p, at + ".params", "seed", Type::Integer);
+      if (p->contains("speed")) number_array(*p, at + ".params", "speed");
     }
   }
 

@@ -9,11 +9,19 @@
 
 namespace zs::reports {
 
-// Overheads the tile costs do not contain. All default to zero (the pure scheduling rule).
+// What the tile costs do not contain. The defaults are the pure scheduling rule: no overheads,
+// identical processors.
 struct SimParams {
   double grab_s = 0;   // dynamic: one fetch_add on the shared tile counter; work-stealing: one task pop
   double steal_s = 0;  // work-stealing: one steal attempt, whether it finds work or not
   std::uint64_t seed = 1;  // work-stealing: victim choice (same seed, same schedule)
+  // Relative speed of each processor against the one the costs were measured on (a tile takes
+  // cost / speed); missing entries are 1. Shared or virtual machines can have unequal cores.
+  std::vector<double> speed;
+
+  double duration(double cost, int processor) const {
+    return static_cast<std::size_t>(processor) < speed.size() ? cost / speed[processor] : cost;
+  }
 };
 
 struct SimTile {
@@ -28,14 +36,14 @@ struct SimResult {
   double makespan_s = 0;  // T_p: when the last processor is done
   double speedup = 0, efficiency = 0;
   double imbalance = 0;         // zs::load_imbalance over busy_s
-  std::vector<double> busy_s;   // per processor: tile time only, as the renderer's worker_busy_s
+  std::vector<double> busy_s;   // per processor: tile time only (at its speed), as the renderer's worker_busy_s
   std::vector<SimTile> tiles;   // per tile, in the order given
   std::uint64_t steals = 0, failed_steals = 0;  // work-stealing only
 };
 
 // `tile_s` holds each tile's cost in the scheduler's tile order (tile t is the t-th handed
 // out: row-major for uniform tilings, costliest first for adaptive). Throws std::invalid_argument
-// for processors < 1 or a negative or non-finite cost.
+// for processors < 1, a negative or non-finite cost or overhead, or a speed that is not positive.
 SimResult simulate_schedule(SchedulerKind scheduler, const std::vector<double>& tile_s, int processors,
                             const SimParams& params = {});
 

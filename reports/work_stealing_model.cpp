@@ -105,7 +105,7 @@ class StealModel {
       pushed = true;
     }
     if (pushed) wake(t);
-    const double start = t + params_.grab_s, end = start + cost_[range.begin];
+    const double start = t + params_.grab_s, end = start + params_.duration(cost_[range.begin], w);
     r_.tiles[range.begin] = {w, start, end};
     schedule(end, w, false, {});
   }

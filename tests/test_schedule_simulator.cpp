@@ -29,16 +29,19 @@ std::vector<double> random_trace(std::size_t n, std::uint64_t seed) {
 double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 
 // Every tile assigned once, to a real processor, for exactly its cost; busy times add up.
-void require_consistent(const SimResult& r, const std::vector<double>& cost) {
+void require_consistent(const SimResult& r, const std::vector<double>& cost, const SimParams& params = {}) {
   REQUIRE(r.tiles.size() == cost.size());
   REQUIRE(r.busy_s.size() == static_cast<std::size_t>(r.processors));
+  double busy = 0;
   for (std::size_t t = 0; t < cost.size(); ++t) {
     REQUIRE(r.tiles[t].processor >= 0);
     REQUIRE(r.tiles[t].processor < r.processors);
-    REQUIRE(r.tiles[t].end_s - r.tiles[t].start_s == Approx(cost[t]).margin(1e-12));
+    const double d = params.duration(cost[t], r.tiles[t].processor);
+    REQUIRE(r.tiles[t].end_s - r.tiles[t].start_s == Approx(d).margin(1e-12));
     REQUIRE(r.tiles[t].end_s <= r.makespan_s + 1e-12);
+    busy += d;
   }
-  REQUIRE(sum(r.busy_s) == Approx(sum(cost)));
+  REQUIRE(sum(r.busy_s) == Approx(busy));
   REQUIRE(r.work_s == Approx(sum(cost)));
   REQUIRE(r.imbalance == Approx(load_imbalance(r.busy_s)));
   REQUIRE(r.speedup == Approx(r.makespan_s > 0 ? r.work_s / r.makespan_s : 0.0));
@@ -146,6 +149,30 @@ TEST_CASE("simulator: dynamic pays one grab per tile and a last failing grab", "
   REQUIRE(r.makespan_s == 3.5);
   REQUIRE(r.tiles[2].start_s == 2.0);
   REQUIRE(r.busy_s == std::vector<double>{2.0, 2.0});  // busy is tile time only
+}
+
+TEST_CASE("simulator: unequal processor speeds", "[reports]") {
+  SimParams params;
+  params.speed = {1.0, 0.5};  // processor 1 takes twice as long per tile
+  const std::vector<double> cost(4, 1.0);
+  const SimResult st = simulate_schedule(SchedulerKind::Static, cost, 2, params);
+  REQUIRE(st.makespan_s == 4.0);
+  REQUIRE(st.busy_s == std::vector<double>{2.0, 4.0});
+  const SimResult dy = simulate_schedule(SchedulerKind::Dynamic, cost, 2, params);
+  REQUIRE(dy.makespan_s == 3.0);  // the fast processor takes three tiles
+  REQUIRE(dy.busy_s == std::vector<double>{3.0, 2.0});
+  REQUIRE(dy.speedup == 4.0 / 3.0);
+  // A third processor with no entry runs at speed 1.
+  REQUIRE(simulate_schedule(SchedulerKind::Static, {1, 1, 1}, 3, params).busy_s == std::vector<double>{1, 2, 1});
+  const std::vector<double> trace = random_trace(200, 3);
+  params.speed = {1.0, 0.7, 1.3};
+  for (SchedulerKind k : kAll) {
+    const SimResult r = simulate_schedule(k, trace, 3, params);
+    require_consistent(r, trace, params);
+    REQUIRE(r.makespan_s >= sum(trace) / 3.0 - 1e-12);
+  }
+  params.speed = {1.0, 0.0};
+  REQUIRE_THROWS_AS(simulate_schedule(SchedulerKind::Static, cost, 2, params), std::invalid_argument);
 }
 
 TEST_CASE("simulator: work-stealing stays within the list-scheduling bounds", "[reports]") {
