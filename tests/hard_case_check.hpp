@@ -160,6 +160,24 @@ inline void report_case(const std::string& name, const CaseResult& r, double tol
                 r.rmse, tol, r.unsnapped_max_abs);
 }
 
+// "(x, y): sweep rgba / reference rgba" of the pixel with the largest difference.
+inline std::string worst_pixel(const Image& a, const Image& b) {
+  std::size_t worst = 0;
+  float most = -1;
+  for (std::size_t p = 0; p < a.pixel_count(); ++p)
+    for (int k = 0; k < 4; ++k)
+      if (const float e = std::fabs(a.rgba[p * 4 + k] - b.rgba[p * 4 + k]); e > most) {
+        most = e;
+        worst = p;
+      }
+  char s[160];
+  const float* x = &a.rgba[worst * 4];
+  const float* y = &b.rgba[worst * 4];
+  std::snprintf(s, sizeof s, "(%d, %d): %.6g %.6g %.6g %.6g / %.6g %.6g %.6g %.6g", int(worst % a.width),
+                int(worst / a.width), x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]);
+  return s;
+}
+
 // Renders `c` under every variant and checks everything a hard case must satisfy.
 inline CaseResult check_hard_case(const HardCase& c) {
   INFO("case: " << c.name);
@@ -209,7 +227,8 @@ inline CaseResult check_hard_case(const HardCase& c) {
     // at a tile border.
     REQUIRE(f.stats.counts.entries_inserted + f.stats.counts.entries_terminated == cov.covered);
     REQUIRE(f.stats.counts.entries_inserted == f.stats.counts.entries_composited);
-    INFO("max_abs vs reference " << d.max_abs << " (tol " << c.tol << "), pixels over 1/255: " << d.pixels_over_1_255);
+    INFO("max_abs vs reference " << d.max_abs << " (tol " << c.tol << "), pixels over 1/255: " << d.pixels_over_1_255
+                                  << ", worst at " << worst_pixel(f.image, ref));
     CHECK(d.max_abs <= c.tol);
     const std::uint64_t h = image_hash(f.image);
     if (first) result.hash = h;

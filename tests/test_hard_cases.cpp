@@ -170,7 +170,8 @@ TEST_CASE("hard case: many vertices at exactly equal depth (sweep ties)", "[hard
 
 TEST_CASE("hard case: slivers between two prism layers", "[hard][sweep]") {
   // Thickness 1e-2 of the cell size is resolved by float depths everywhere. Thinner slivers
-  // stay exact in the chord image and face-on; see the hidden BUG case for the rest.
+  // stay exact in the chord image and face-on; the ramp in the other views is checked in
+  // "Coincident faces of different cells ..." below.
   for (double delta : {1e-2, 1e-5, 1e-9}) {
     const TetMesh mesh = sliver_slab(8, delta, true);
     const MeshCheck mc = check_mesh(mesh);
@@ -179,7 +180,8 @@ TEST_CASE("hard case: slivers between two prism layers", "[hard][sweep]") {
     for (int view : {0, 1}) {
       const HardCase c = slab_view(mesh, "slivers delta " + number(delta), view);
       check_chord(c);
-      if (delta == 1e-2 || (delta == 1e-5 && view == 1)) check_ramp(c);
+      // Oblique: the unsnapped-silhouette bound, see "Coincident faces ..." below.
+      if (delta == 1e-2 || (delta == 1e-5 && view == 1)) check_ramp(c, view == 0 ? 3e-5 : 1e-5);
     }
   }
 }
@@ -192,7 +194,7 @@ TEST_CASE("hard case: zero-volume cells inside a conforming mesh", "[hard][sweep
     REQUIRE(check_mesh(mesh).zero_volume_cells == 64);
     const std::string label = std::string("flat cells inside") + (order ? "" : " (reversed order)");
     for (int view : {0, 1, 2}) check_chord(slab_view(mesh, label, view));
-    check_ramp(slab_view(mesh, label, 2));  // see the hidden BUG case for the other views
+    check_ramp(slab_view(mesh, label, 2));  // the other views: "Coincident faces ..." below
   }
 }
 
@@ -213,7 +215,7 @@ TEST_CASE("hard case: duplicated coincident vertices along a seam (Post's seam)"
 TEST_CASE("hard case: a seam whose two sides cut its quads along crossing diagonals", "[hard][sweep]") {
   // 3 hexes per half: the halves triangulate each seam quad differently, so the field jumps
   // across the seam (each side interpolates its own triangles). The chord image must still be
-  // exact; the ramp where the seam is not crossed (see the hidden BUG case for the others).
+  // exact; the ramp where the seam is not crossed (the other views: "Coincident faces ..." below).
   const TetMesh mesh = seam_box(6, 0);
   for (int view : {0, 1, 2, 3, 4}) check_chord(seam_view(mesh, "crossing seam", view));
   check_ramp(seam_view(mesh, "crossing seam", 2));
@@ -244,27 +246,29 @@ TEST_CASE("hard case: a non-convex mesh with a tunnel, a notch and two disjoint 
 }
 
 // ---------------------------------------------------------------------------------------------
-// Hidden ([.]): renderer bugs these cases expose, asserting the correct behaviour. Run them with
-//   zsweep_tests "[bug]"
-
-// BUG (zsweep/sweep/tile_sweeper.hpp, pixel_node.hpp): a pixel list pairs consecutive entries
-// into segments and orders entries at equal depth by face id, so where two faces of
-// different cells coincide (a flat cell's faces, a seam cut along crossing diagonals) or lie
-// closer than float depth resolves (slivers thinner than ~1e-6 of the depth range), a
-// segment can take its end scalar from the face on the other side of the discontinuity. The
-// chord image is unaffected (lengths are right); any scalar-dependent transfer function is
-// not. Measured max abs vs reference: flat cells face-on 1.3e-2, oblique 3.2e-3; slivers
-// delta 1e-5 oblique 2.6e-4, 1e-9 up to 1.3e-2; boundary flat cells up to 1.2e-2.
-TEST_CASE("BUG: coincident faces of different cells pair into segments by face id", "[.][bug][hard][sweep]") {
+// Coincident and near-coincident faces of different cells (a flat cell's faces, a seam cut
+// along crossing diagonals, slivers thinner than float depth resolves) reach a pixel list in
+// the order rounding gives them; compositing orders each near-tied cluster by the chain of
+// cells (tile_sweeper.hpp, next_in_cell), so a segment never takes its end scalar from the
+// face on the other side. Before that, max abs vs reference: flat cells face-on 8.4e-3,
+// oblique 3.2e-3; slivers delta 1e-5 oblique 2.6e-4, 1e-9 up to 1.3e-2; boundary flat cells
+// 1.3e-2; crossing seam 4.9e-3.
+//
+// The oblique slab views cannot be snapped to the sweep's sub-pixel grid (1/512 pixel is
+// ~1e-4 world units here, more than the slivers, so snapping inverts cells), so they compare
+// the mesh as given: at a pixel centre within a snap step of a silhouette vertex the sweep
+// crosses faces the true ray misses, and takes the nearest depth of such a cluster as the
+// cell boundary; a length error up to ~3e-5 at this zoom (measured 1.7e-5).
+TEST_CASE("Coincident faces of different cells pair into segments by the chain of cells", "[hard][sweep]") {
   for (double delta : {1e-5, 1e-9}) {
     const TetMesh mesh = sliver_slab(8, delta, true);
-    check_ramp(slab_view(mesh, "slivers delta " + number(delta), 0));
+    check_ramp(slab_view(mesh, "slivers delta " + number(delta), 0), 3e-5);
     if (delta == 1e-9) check_ramp(slab_view(mesh, "slivers delta " + number(delta), 1));
   }
   for (bool order : {true, false}) {
     const TetMesh mesh = sliver_slab(8, 0.0, true, order);
     const std::string label = std::string("flat cells inside") + (order ? "" : " (reversed order)");
-    check_ramp(slab_view(mesh, label, 0));
+    check_ramp(slab_view(mesh, label, 0), 3e-5);
     check_ramp(slab_view(mesh, label, 1));
   }
   const TetMesh boundary = slab_on_boundary(true);
@@ -273,10 +277,10 @@ TEST_CASE("BUG: coincident faces of different cells pair into segments by face i
   for (int view : {0, 1, 3, 4}) check_ramp(seam_view(seam, "crossing seam", view));
 }
 
-// Minimal repro of the same bug: 9x9 face-on from below (rot_x 0), emission s and extinction
-// 2s per world unit (s the scalar). Max abs 0.15 at pixel (3,3): sweep 0.1789, reference
-// 0.2541. (Without the flat tet, the two pyramids only touching, the error is the same.)
-TEST_CASE("BUG repro: two pyramids glued by a flat tet", "[.][bug][hard][sweep]") {
+// Minimal case of the same: 9x9 face-on from below (rot_x 0), emission s and extinction
+// 2s per world unit (s the scalar). Was max abs 0.15 at pixel (3,3): sweep 0.1789, reference
+// 0.2541. (Without the flat tet, the two pyramids only touching, the error was the same.)
+TEST_CASE("Two pyramids glued by a flat tet", "[hard][sweep]") {
   const TetMesh mesh = glued_pyramids();
   HardCase c;
   c.name = "glued pyramids, face-on";
@@ -288,23 +292,22 @@ TEST_CASE("BUG repro: two pyramids glued by a flat tet", "[.][bug][hard][sweep]"
   check_hard_case(c);
 }
 
-// BUG (zsweep/raster/view_setup.cpp): a boundary face is oriented outward from its cell's
-// signed volume (swapped when < 0); a zero-volume cell keeps its stored vertex order, so its
-// boundary faces get enter/exit flags from an arbitrary order. With the flat tets' vertices
-// in the other order, the rays crossing them count in and out wrongly and integrate the gaps
-// between parts (chord image off by up to 0.37, coverage balance wrong at 510-1024 pixels).
-TEST_CASE("BUG: boundary faces of zero-volume cells take enter/exit from vertex order", "[.][bug][hard][sweep]") {
+// A boundary face is oriented outward from its cell's signed volume; a zero-volume cell takes
+// the orientation consistent with its neighbours (MeshTopology::cell_orientation). It used to
+// keep its stored vertex order, so with the flat tets' vertices in the other order rays
+// counted in and out wrongly and integrated the gaps between parts (chord image off by up to
+// 0.37, coverage balance wrong at 510-1024 pixels).
+TEST_CASE("Boundary faces of zero-volume cells enter and leave as their neighbours do", "[hard][sweep]") {
   const TetMesh mesh = slab_on_boundary(false);
   REQUIRE(check_mesh(mesh).zero_volume_cells == 64);
   for (int view : {0, 1, 2, 3})
     check_chord(boundary_slab_view(mesh, "flat cells on the boundary (reversed order)", view));
 }
 
-// Minimal repro: a pyramid standing on a flat tet stored (A,B,C,D), a separate tet below; chord
-// image (E = 1 per world unit), 9x9. From below (rot_x 0) the centre pixel is 0.5 instead of
-// 1.409 (the pyramid is lost); from above (rot_x 180) 2.409 (the gap of length 1 is
-// integrated). Stored (A,B,D,C) it is right.
-TEST_CASE("BUG repro: a flat tet's boundary faces under a pyramid, a tet behind", "[.][bug][hard][sweep]") {
+// Minimal case: a pyramid standing on a flat tet stored (A,B,C,D), a separate tet below; chord
+// image (E = 1 per world unit), 9x9. Stored (A,B,C,D) the centre pixel used to be 0.5 instead
+// of 1.409 from below (rot_x 0; the pyramid lost) and 2.409 from above (the gap integrated).
+TEST_CASE("A flat tet's boundary faces under a pyramid, a tet behind", "[hard][sweep]") {
   for (bool abcd : {false, true}) {
     const TetMesh mesh = pyramid_on_flat_tet(abcd);
     for (double rot_x : {0.0, 180.0}) {

@@ -32,6 +32,74 @@ std::array<VertexId, 3> sorted_face(const Tet& t, int opposite) {
   return f;
 }
 
+// The face opposite local vertex k, in an order whose normal points out of a positively
+// oriented tet.
+constexpr int kOutwardFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+// True when (a, b, c) is an even permutation of (d, e, f) (the same three vertices).
+bool same_cyclic_order(const std::array<VertexId, 3>& x, const std::array<VertexId, 3>& y) {
+  int shift = 0;
+  while (y[shift] != x[0]) ++shift;
+  return x[1] == y[(shift + 1) % 3];
+}
+
+// Zero-volume cells take their orientation from neighbours with volume, breadth first, so
+// two cells sharing a face order it oppositely (consistent orientation).
+std::vector<std::int8_t> orient_cells(const TetMesh& mesh, const MeshTopology& topo) {
+  const std::size_t nc = mesh.cell_count();
+  std::vector<std::int8_t> sign(nc, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nc, 8192), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c) {
+      const Tet& t = mesh.tets[c];
+      const double v = signed_volume6(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
+      sign[c] = v > 0 ? 1 : v < 0 ? -1 : 0;
+    }
+  });
+  auto other_cell = [&](CellId c, FaceId f) {
+    const auto& fc = topo.face_cells[f];
+    return fc[0] == c ? fc[1] : fc[0];
+  };
+  // Breadth first from the flat cells touching a cell with volume; every queued cell has a
+  // neighbour with a sign by the time it is reached.
+  std::vector<CellId> queue;
+  std::vector<std::uint8_t> queued(nc, 0);
+  auto enqueue_flat_neighbours = [&](CellId c) {
+    for (FaceId f : topo.cell_faces[c]) {
+      const CellId o = other_cell(c, f);
+      if (o != kNoCell && sign[o] == 0 && !queued[o]) {
+        queued[o] = 1;
+        queue.push_back(o);
+      }
+    }
+  };
+  for (std::size_t c = 0; c < nc; ++c)
+    if (sign[c] == 0)
+      for (FaceId f : topo.cell_faces[c])
+        if (const CellId o = other_cell(static_cast<CellId>(c), f); o != kNoCell && sign[o] != 0) {
+          queued[c] = 1;
+          queue.push_back(static_cast<CellId>(c));
+          break;
+        }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const CellId c = queue[head];
+    for (int k = 0; k < 4 && sign[c] == 0; ++k) {
+      const FaceId f = topo.cell_faces[c][k];
+      const CellId o = other_cell(c, f);
+      if (o == kNoCell || sign[o] == 0) continue;
+      int ko = 0;
+      while (topo.cell_faces[o][ko] != f) ++ko;
+      std::array<VertexId, 3> theirs = topo.outward_face(mesh, o, ko);
+      if (sign[o] < 0) std::swap(theirs[1], theirs[2]);
+      // Consistent: our outward order of the shared face is the reverse of theirs.
+      sign[c] = same_cyclic_order(topo.outward_face(mesh, c, k), theirs) ? -1 : 1;
+    }
+    enqueue_flat_neighbours(c);
+  }
+  for (auto& s : sign)
+    if (s == 0) s = 1;
+  return sign;
+}
+
 std::vector<std::uint64_t> exclusive_prefix(const std::vector<std::uint64_t>& counts) {
   std::vector<std::uint64_t> off(counts.size() + 1, 0);
   for (std::size_t i = 0; i < counts.size(); ++i) off[i + 1] = off[i] + counts[i];
@@ -54,9 +122,16 @@ Csr invert(std::size_t rows, ForEachPair&& for_each_pair) {
 
 }  // namespace
 
+std::array<VertexId, 3> MeshTopology::outward_face(const TetMesh& mesh, CellId c, int k) const {
+  const Tet& t = mesh.tets[c];
+  const auto& o = kOutwardFace[k];
+  return {t[o[0]], t[o[1]], t[o[2]]};
+}
+
 std::size_t MeshTopology::bytes() const {
   return faces.size() * sizeof(faces[0]) + face_cells.size() * sizeof(face_cells[0]) +
-         cell_faces.size() * sizeof(cell_faces[0]) + vertex_faces.bytes() + vertex_cells.bytes();
+         cell_faces.size() * sizeof(cell_faces[0]) + vertex_faces.bytes() + vertex_cells.bytes() +
+         cell_orientation.size();
 }
 
 MeshTopology build_topology(const TetMesh& mesh) {
@@ -130,6 +205,7 @@ MeshTopology build_topology(const TetMesh& mesh) {
     for (std::size_t c = 0; c < nc; ++c)
       for (VertexId v : mesh.tets[c]) emit(v, static_cast<std::uint32_t>(c));
   });
+  topo.cell_orientation = orient_cells(mesh, topo);
   return topo;
 }
 

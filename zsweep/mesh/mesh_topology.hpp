@@ -24,12 +24,19 @@ struct MeshTopology {
   std::vector<std::array<FaceId, 4>> cell_faces;
   Csr vertex_faces;  // face use set of each vertex (ascending face ids)
   Csr vertex_cells;  // cell use set of each vertex (ascending cell ids)
+  // +1 or -1: the sign of each cell's volume, so its faces can be ordered outward. A
+  // zero-volume cell has no sign of its own; it takes the one that orients it consistently
+  // with a neighbour that has volume (through chains of zero-volume cells), so a flat cell on
+  // the boundary says "enter" or "leave" as the cell behind it does (+1 when it has none).
+  std::vector<std::int8_t> cell_orientation;
   std::size_t boundary_faces = 0;
   std::size_t nonmanifold_faces = 0;  // faces shared by more than two cells (first two kept)
 
   std::size_t face_count() const { return faces.size(); }
   bool is_boundary(FaceId f) const { return face_cells[f][1] == kNoCell; }
   std::size_t bytes() const;
+  // The face opposite local vertex k of cell c, in the order whose normal points out of c.
+  std::array<VertexId, 3> outward_face(const TetMesh& mesh, CellId c, int k) const;
 };
 
 // Linear-time in the mesh size: faces are bucketed by their smallest vertex, then each small

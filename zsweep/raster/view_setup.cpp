@@ -10,10 +10,6 @@
 namespace zs {
 namespace {
 
-// The face opposite local vertex k, in an order whose normal points out of a positively
-// oriented tet.
-constexpr int kOutwardFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
 // Plane v = va + vx·(x − xa) + vy·(y − ya) through three screen points carrying value v.
 // A degenerate (zero unsnapped area) triangle gets a constant plane.
 struct PlaneFit {
@@ -59,13 +55,10 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
         // Order the vertices outward from the face's cell, so the snapped area's sign says
         // whether the ray enters or leaves the mesh here.
         const CellId c = topo.face_cells[f][0];
-        const Tet& t = mesh.tets[c];
         int k = 0;
         while (topo.cell_faces[c][k] != f) ++k;
-        const auto& o = kOutwardFace[k];
-        v = {t[o[0]], t[o[1]], t[o[2]]};
-        const double vol = signed_volume6(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
-        if (vol < 0) std::swap(v[1], v[2]);
+        v = topo.outward_face(mesh, c, k);
+        if (topo.cell_orientation[c] < 0) std::swap(v[1], v[2]);
       }
       const Vec3 a = vs.screen[v[0]], b = vs.screen[v[1]], c = vs.screen[v[2]];
       vs.face_near[f] = static_cast<float>(std::max(0.0, std::min({a.z, b.z, c.z})));

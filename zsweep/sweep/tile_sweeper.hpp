@@ -49,6 +49,7 @@ class TileSweeper {
     light_.assign(n * 4, 0.0f);
     for (std::size_t i = 0; i < n; ++i) light_[i * 4 + 3] = 1.0f;  // transmittance
     inside_.assign(n, 0);
+    last_tag_.assign(n, kNoTag);
     length_.assign(n, 0);
     queued_.assign(n, 0);
     touched_.clear();
@@ -152,6 +153,13 @@ class TileSweeper {
   void composite_pixel(std::size_t p, float depth) {
     PixelNode* node = head_[p];
     if (!node) return;
+    // Entries nearer than this are final and so is any near-tied cluster among them: no face
+    // still unprojected can land within a tie of them.
+    const float final_below = std::isinf(depth) ? depth : depth - kTieTolerance * std::fabs(depth);
+    if (last_tag_[p] == kNoTag && node->next && near_tie(node->depth, node->next->depth)) [[unlikely]] {
+      node = first_in_cell(p, final_below);
+      if (!node) return;
+    }
     float* light = &light_[p * 4];
     double length_scale = 1.0;
     if constexpr (!Orthographic) {
@@ -159,23 +167,16 @@ class TileSweeper {
       const int y = rect_.y0 + static_cast<int>(p / rect_.width());
       length_scale = camera_.length_per_depth(x + 0.5, y + 0.5);
     }
-    while (node->next && node->next->depth < depth) {
-      PixelNode* back = node->next;
-      if (PixelNode* after = back->next; after && near_tie(back->depth, after->depth)) [[unlikely]] {
-        // Coincident faces of different cells (a zero-volume cell, a seam) reach the list in
-        // the order float rounding gives them; a segment must lie in one cell, so the one
-        // that shares a cell with the front entry goes first. Decided only once both are
-        // final, so the order does not depend on when a compositing pass comes.
-        if (!(after->depth < depth)) break;
-        if (!share_cell(node->tag, back->tag) && share_cell(node->tag, after->tag)) {
-          swap_with_next(p, back);
-          back = after;
-        }
+    while (PixelNode* back = node->next) {
+      if (!(back->depth < final_below)) break;
+      if (back->next && near_tie(back->depth, back->next->depth)) [[unlikely]] {
+        back = next_in_cell(p, node, final_below);
+        if (!back) break;
       }
       if (node->tag & kBoundaryEnter) ++inside_[p];
       if (node->tag & kBoundaryExit) --inside_[p];
       if (inside_[p] > 0 && light[3] > opaque_below_) {
-        const double len = (double(back->depth) - double(node->depth)) * length_scale;
+        const double len = std::max(0.0, double(back->depth) - double(node->depth)) * length_scale;
         const SegmentLight s = integrator_.integrate(node->scalar, back->scalar, len);
         const float t = light[3];
         light[0] += t * static_cast<float>(s.r);
@@ -185,6 +186,7 @@ class TileSweeper {
         ++counts_.segments_integrated;
       }
       ++counts_.entries_composited;
+      last_tag_[p] = node->tag;
       nodes_.release(node);
       --length_[p];
       node = back;
@@ -193,24 +195,89 @@ class TileSweeper {
     head_[p] = node;
   }
 
-  static bool near_tie(float a, float b) { return std::fabs(a - b) <= 4e-7f * std::fabs(a); }
-  bool share_cell(std::uint32_t tag_a, std::uint32_t tag_b) const {
-    const std::array<CellId, 2>& a = face_cells_[tag_a & kFaceIdMask];
-    const std::array<CellId, 2>& b = face_cells_[tag_b & kFaceIdMask];
-    return a[0] == b[0] || a[0] == b[1] || (a[1] != kNoCell && (a[1] == b[0] || a[1] == b[1]));
+  // Entries within a few float ulps of each other (coincident faces of different cells: a
+  // zero-volume cell, a seam, a sliver thinner than float resolves) reach the list in the
+  // order rounding gives them, but a segment must lie inside one cell. Among the cluster of
+  // near-tied entries after `node`, the one that leaves the cell the ray is in goes first.
+  // Decided only when the cluster is complete (all of it below `final_below`), so the order
+  // does not depend on when a compositing pass comes: returns nullptr until then.
+  PixelNode* next_in_cell(std::size_t p, PixelNode* node, float final_below) {
+    PixelNode* first = node->next;
+    PixelNode* end = first;
+    while (end && near_tie(first->depth, end->depth)) {
+      if (!(end->depth < final_below)) return nullptr;
+      end = end->next;
+    }
+    const CellId cell = cell_after(p, node);
+    if (cell == kUnknownCell) return first;
+    for (PixelNode* e = first; e != end; e = e->next) {
+      const std::array<CellId, 2>& c = face_cells_[e->tag & kFaceIdMask];
+      if (c[0] != cell && c[1] != cell) continue;
+      if (e != first) {
+        // Where rounding or snapping inverted the pair, the cell boundary is the nearer depth.
+        e->depth = first->depth;
+        move_after(p, node, e);
+      }
+      return e;
+    }
+    return first;
   }
-  // Exchanges n and its successor in pixel p's list.
-  void swap_with_next(std::size_t p, PixelNode* n) {
-    PixelNode* m = n->next;
-    PixelNode* before = n->prev;
-    PixelNode* beyond = m->next;
-    (before ? before->next : head_[p]) = m;
-    m->prev = before;
-    m->next = n;
-    n->prev = m;
-    n->next = beyond;
-    (beyond ? beyond->prev : tail_[p]) = n;
+
+  // The same for a pixel's first entry, where the ray comes from outside the mesh: a boundary
+  // face of the near-tied cluster at the head goes first.
+  PixelNode* first_in_cell(std::size_t p, float final_below) {
+    PixelNode* head = head_[p];
+    for (PixelNode* e = head; e && near_tie(head->depth, e->depth); e = e->next)
+      if (!(e->depth < final_below)) return nullptr;
+    for (PixelNode* e = head; e && near_tie(head->depth, e->depth); e = e->next) {
+      if (face_cells_[e->tag & kFaceIdMask][1] != kNoCell) continue;
+      if (e != head) {
+        e->depth = head->depth;
+        e->prev->next = e->next;
+        (e->next ? e->next->prev : tail_[p]) = e->prev;
+        e->prev = nullptr;
+        e->next = head;
+        head->prev = e;
+        head_[p] = e;
+      }
+      return e;
+    }
+    return head;
   }
+
+  // The cell the ray is in just behind `node`: the one of node's cells the previous entry
+  // did not share (kNoCell: outside the mesh), or kUnknownCell where the chain of cells is
+  // broken.
+  CellId cell_after(std::size_t p, const PixelNode* node) const {
+    const std::array<CellId, 2>& n = face_cells_[node->tag & kFaceIdMask];
+    if (last_tag_[p] != kNoTag) {
+      const std::array<CellId, 2>& b = face_cells_[last_tag_[p] & kFaceIdMask];
+      for (int i = 0; i < 2; ++i)
+        if (n[i] != kNoCell && (n[i] == b[0] || n[i] == b[1])) return n[1 - i];
+    }
+    if (n[1] != kNoCell) return kUnknownCell;
+    // Entering or leaving through a boundary face: the crossing count says which.
+    const int inside = inside_[p] + ((node->tag & kBoundaryEnter) ? 1 : 0) - ((node->tag & kBoundaryExit) ? 1 : 0);
+    return inside > 0 ? n[0] : kNoCell;
+  }
+
+  // ~700 float ulps: besides rounding, this covers pairs that sub-pixel snapping inverted
+  // (a centre just outside a face's true triangle extrapolates its plane past a neighbour's
+  // near their shared edge), measured up to 1.6e-5 relative on sub-pixel slivers.
+  static constexpr float kTieTolerance = 4e-5f;
+  static bool near_tie(float a, float b) { return std::fabs(a - b) <= kTieTolerance * std::fabs(a); }
+  // Moves e (further down the list) to just behind `node`.
+  void move_after(std::size_t p, PixelNode* node, PixelNode* e) {
+    e->prev->next = e->next;
+    (e->next ? e->next->prev : tail_[p]) = e->prev;
+    e->next = node->next;
+    e->prev = node;
+    node->next->prev = e;
+    node->next = e;
+  }
+
+  static constexpr std::uint32_t kNoTag = ~0u;
+  static constexpr CellId kUnknownCell = kNoCell - 1;
 
   Nodes& nodes_;
   const Integrator& integrator_;
@@ -221,6 +288,7 @@ class TileSweeper {
   std::vector<PixelNode*> head_, tail_;  // nearest and deepest entry of each pixel
   std::vector<float> light_;          // r, g, b, transmittance per pixel
   std::vector<std::int16_t> inside_;  // boundary crossings so far: > 0 means inside the mesh
+  std::vector<std::uint32_t> last_tag_;  // tag of the last composited entry (kNoTag: none)
   std::vector<std::uint32_t> length_;
   std::vector<std::uint8_t> queued_;
   std::vector<std::uint32_t> touched_;  // pixels holding ≥ 2 entries, in first-touch order
