@@ -113,7 +113,7 @@ inline RasterCoverage raster_coverage(const Scene& scene, const MeshTopology& to
   for (const FaceSetup& f : vs.faces) {
     if (f.empty()) continue;
     const int sign = (f.tag & kBoundaryEnter) ? 1 : (f.tag & kBoundaryExit) ? -1 : 0;
-    rasterize_face(f, screen, [&](int x, int y) {
+    rasterize_face(f, screen, &vs.far_faces, [&](int x, int y) {
       ++out.covered;
       balance[static_cast<std::size_t>(y) * screen.width() + x] += sign;
     });
@@ -134,7 +134,7 @@ inline RasterCoverage raster_coverage(const Scene& scene, const MeshTopology& to
     for (FaceId fid : topo.cell_faces[c]) {
       const FaceSetup& f = vs.faces[fid];
       if (f.empty()) continue;
-      rasterize_face(f, box,
+      rasterize_face(f, box, &vs.far_faces,
                      [&](int x, int y) { ++count[static_cast<std::size_t>(y - box.y0) * box.width() + (x - box.x0)]; });
     }
     for (int k : count) out.bad_cell_pixels += k != 0 && k != 2;

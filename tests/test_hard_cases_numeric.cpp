@@ -194,22 +194,19 @@ TEST_CASE("hard case: inconsistent cell orientation", "[hard][sweep]") {
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Hidden ([.]): renderer bugs these cases expose, asserting the correct behaviour. Run them with
-//   zsweep_tests "[bug]"
-
-// BUG (zsweep/raster/fixed_point.hpp snap(), view_setup.cpp): screen coordinates are clamped
-// to +-2^21 pixels before snapping, which moves far-off vertices and so the edges through the
-// screen: coverage stays watertight but takes the wrong faces. single_tet(), 64x64, rot_y 30,
-// rot_x 20, zoom 1e6 (vertices ~2.5e7 px out): max abs 0.316 vs reference (pixel (0,0) alpha
-// 0.789 vs 0.643); fine up to zoom 2e5 in this view.
-TEST_CASE("BUG: a cell far beyond the guard band is covered with the wrong faces", "[.][bug][hard][sweep]") {
+// A face with a vertex beyond the guard band (±2^21 pixels) is covered from exact 128-bit edge
+// functions (FarFaceEdges). Clamping its vertices to the band instead moved its edges across
+// the screen: single_tet(), 64x64, rot_y 30, rot_x 20, zoom 1e6 (vertices ~2.5e7 px out) was
+// off by 0.316 (pixel (0,0) alpha 0.789 vs 0.643). Zoom 1e9 puts vertices ~2^35 px out.
+TEST_CASE("hard case: a cell far beyond the guard band", "[hard][sweep]") {
   const TetMesh mesh = single_tet();
-  HardCase c;
-  c.mesh = &mesh;
-  c.tf = kRamp;
-  c.name = "single cell, zoom 1e6";
-  c.view = oblique(64);
-  c.view.zoom = 1e6;
-  check_hard_case(c);
+  for (double zoom : {1e6, 1e9}) {
+    HardCase c;
+    c.mesh = &mesh;
+    c.tf = kRamp;
+    c.name = zoom == 1e6 ? "single cell, zoom 1e6" : "single cell, zoom 1e9";
+    c.view = oblique(64);
+    c.view.zoom = zoom;
+    check_hard_case(c);
+  }
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 
 #include "zsweep/raster/fixed_point.hpp"
@@ -36,12 +37,40 @@ inline PixelRect face_pixel_bounds(const FaceSetup& f, const PixelRect& clip) {
           std::min(clip.y1, last(maxy) + 1)};
 }
 
+// The far path: the same rows from 128-bit edge functions (rare: extreme zooms only).
+template <class Span>
+void rasterize_far_face_spans(const FarFaceEdges& e, const PixelRect& r, Span&& span) {
+  const std::int64_t px0 = pixel_centre(r.x0);
+  for (int y = r.y0; y < r.y1; ++y) {
+    Int128 v[3];
+    for (int i = 0; i < 3; ++i) v[i] = Int128(e.a[i]) * px0 + Int128(e.b[i]) * pixel_centre(y) + e.c[i];
+    const auto covered = [&] { return v[0] >= 0 && v[1] >= 0 && v[2] >= 0; };
+    const auto step = [&] {
+      for (int i = 0; i < 3; ++i) v[i] += Int128(e.a[i]) * kSubpixel;
+    };
+    int x = r.x0;
+    for (; x < r.x1 && !covered(); ++x) step();
+    const int begin = x;
+    for (; x < r.x1 && covered(); ++x) step();
+    if (x > begin) span(y, begin, x);
+  }
+}
+
 // Calls span(y, x_begin, x_end) for every row of `clip` holding pixel centres the face covers:
 // a triangle's covered centres in one row are contiguous, so the row ends at its first miss.
+// `far`: the frame's FarFaces, needed for faces tagged kFarFace.
 template <class Span>
-inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span&& span) {
+inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span&& span, const FarFaces* far) {
   const PixelRect r = face_pixel_bounds(f, clip);
   if (r.empty()) return;
+  if (f.tag & kFarFace) [[unlikely]] {
+    const std::uint32_t id = f.tag & kFaceIdMask;
+    const auto it = std::lower_bound(far->begin(), far->end(), id,
+                                     [](const FarFaceEdges& e, std::uint32_t v) { return e.face < v; });
+    assert(it != far->end() && it->face == id);
+    rasterize_far_face_spans(*it, r, span);
+    return;
+  }
   std::int64_t step_x[3], step_y[3], row[3];
   const std::int64_t px0 = pixel_centre(r.x0), py0 = pixel_centre(r.y0);
   for (int i = 0; i < 3; ++i) {
@@ -76,10 +105,13 @@ inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span
 
 // Calls visit(x, y) for every pixel of `clip` whose centre the face covers.
 template <class Visit>
-inline void rasterize_face(const FaceSetup& f, const PixelRect& clip, Visit&& visit) {
-  rasterize_face_spans(f, clip, [&](int y, int x0, int x1) {
-    for (int x = x0; x < x1; ++x) visit(x, y);
-  });
+inline void rasterize_face(const FaceSetup& f, const PixelRect& clip, const FarFaces* far, Visit&& visit) {
+  rasterize_face_spans(
+      f, clip,
+      [&](int y, int x0, int x1) {
+        for (int x = x0; x < x1; ++x) visit(x, y);
+      },
+      far);
 }
 
 // Depth and normalised scalar of the face at the centre of pixel (x, y), identical wherever
@@ -96,8 +128,8 @@ struct FaceRow {
   float x_origin, q_row, p_row, qa, qx, pa, px;
 
   FaceRow(const FaceSetup& f, int y)
-      : x_origin(float(f.X[0]) * (1.0f / kSubpixel)), qa(f.qa), qx(f.qx), pa(f.pa), px(f.px) {
-    const float dy = (float(y) + 0.5f) - float(f.Y[0]) * (1.0f / kSubpixel);
+      : x_origin(float(plane_origin(f.X[0])) * (1.0f / kSubpixel)), qa(f.qa), qx(f.qx), pa(f.pa), px(f.px) {
+    const float dy = (float(y) + 0.5f) - float(plane_origin(f.Y[0])) * (1.0f / kSubpixel);
     q_row = f.qy * dy;
     p_row = f.py * dy;
   }

@@ -10,9 +10,22 @@ namespace zs {
 
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
-// Guard band: coordinates are clamped to ±2^21 pixels so edge functions fit in int64
-// (|dx·dy| < 2^(2·(21+8)+1) = 2^59). Only extreme zooms reach it.
+// Guard band: within ±2^21 pixels edge functions fit in int64 (|dx·dy| < 2^(2·(21+8)+1) =
+// 2^59). A face with a vertex beyond it (extreme zooms) keeps clamped coordinates for its
+// bounds and is covered by exact 128-bit edge functions on coordinates snapped up to ±2^40
+// pixels (FarFaceEdges); only beyond that are vertices moved.
 inline constexpr double kGuardPixels = double(1 << 21);
+inline constexpr double kFarPixels = double(1ll << 40);
+__extension__ typedef __int128 Int128;
+
+inline bool beyond_guard(double pixels) { return !(std::fabs(pixels) <= kGuardPixels); }
+inline std::int64_t snap_far(double pixels) {
+  return std::llrint(std::clamp(pixels, -kFarPixels, kFarPixels) * kSubpixel);
+}
+// The planes' reference point: the snapped vertex 0, kept within ±2^15 pixels so that it is
+// exact in float wherever the planes are evaluated.
+inline constexpr std::int32_t kPlaneOriginLimit = 1 << 23;
+constexpr std::int32_t plane_origin(std::int32_t v) { return std::clamp(v, -kPlaneOriginLimit, kPlaneOriginLimit); }
 
 inline std::int32_t snap(double pixels) {
   // Round to nearest, ties to even (lrint under the default rounding mode): one instruction.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <mutex>
 
 #include <tbb/parallel_for.h>
 
@@ -21,6 +22,28 @@ PlaneFit fit_plane(const Vec3& a, const Vec3& b, const Vec3& c, double va, doubl
   if (det == 0) return {};
   const double d1 = vb - va, d2 = vc - va;
   return {(d1 * e2y - d2 * e1y) / det, (e1x * d2 - e2x * d1) / det};
+}
+
+// Sign of twice the snapped area, exact for coordinates up to ±2^48 sub-pixels.
+int area2_sign(const std::int64_t (&X)[3], const std::int64_t (&Y)[3]) {
+  const Int128 a = Int128(X[1] - X[0]) * (Y[2] - Y[0]) - Int128(Y[1] - Y[0]) * (X[2] - X[0]);
+  return (a > 0) - (a < 0);
+}
+
+// The same edge functions (and top-left rule) as rasterize_face_spans, expanded about the
+// origin so that they can be evaluated anywhere on screen in 128 bits.
+FarFaceEdges far_face_edges(std::uint32_t face, const std::int64_t (&X)[3], const std::int64_t (&Y)[3]) {
+  FarFaceEdges e{};
+  e.face = face;
+  for (int i = 0; i < 3; ++i) {
+    const int j = i == 2 ? 0 : i + 1;
+    const std::int64_t dx = X[j] - X[i], dy = Y[j] - Y[i];
+    const int bias = (dy < 0 || (dy == 0 && dx > 0)) ? 0 : -1;
+    e.a[i] = -dy;
+    e.b[i] = dx;
+    e.c[i] = Int128(dy) * X[i] - Int128(dx) * Y[i] + bias;
+  }
+  return e;
 }
 
 }  // namespace
@@ -45,6 +68,7 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
   BigVector<float> face_far(nf);  // farthest vertex of each face, for the use-set targets
   const int W = camera.width(), H = camera.height();
   std::atomic<std::size_t> empty{0};
+  std::mutex far_mutex;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 4096), [&](const auto& r) {
     std::size_t local_empty = 0;
     for (std::size_t f = r.begin(); f != r.end(); ++f) {
@@ -65,7 +89,14 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
       face_far[f] = static_cast<float>(std::max({a.z, b.z, c.z}));
       std::int32_t X[3] = {snap(a.x), snap(b.x), snap(c.x)};
       std::int32_t Y[3] = {snap(a.y), snap(b.y), snap(c.y)};
-      const std::int64_t ar = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
+      const bool far = beyond_guard(a.x) || beyond_guard(b.x) || beyond_guard(c.x) || beyond_guard(a.y) ||
+                       beyond_guard(b.y) || beyond_guard(c.y);
+      std::int64_t FX[3] = {X[0], X[1], X[2]}, FY[3] = {Y[0], Y[1], Y[2]};
+      if (far) {
+        FX[0] = snap_far(a.x), FX[1] = snap_far(b.x), FX[2] = snap_far(c.x);
+        FY[0] = snap_far(a.y), FY[1] = snap_far(b.y), FY[2] = snap_far(c.y);
+      }
+      const int ar = area2_sign(FX, FY);
       const bool off_screen = std::max({a.x, b.x, c.x}) < 0 || std::min({a.x, b.x, c.x}) > W ||
                               std::max({a.y, b.y, c.y}) < 0 || std::min({a.y, b.y, c.y}) > H;
       if (ar == 0 || off_screen) {
@@ -78,11 +109,18 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
       if (ar < 0) {
         std::swap(X[1], X[2]);
         std::swap(Y[1], Y[2]);
+        std::swap(FX[1], FX[2]);
+        std::swap(FY[1], FY[2]);
         std::swap(pb, pc);
+      }
+      if (far) {
+        const std::lock_guard<std::mutex> lock(far_mutex);
+        vs.far_faces.push_back(far_face_edges(static_cast<std::uint32_t>(f), FX, FY));
       }
       // Screen-space outward normal of a world-positive ordering points into the cell (the
       // world→screen map flips handedness), so a clockwise snapped triangle faces away.
-      const std::uint32_t flags = !boundary ? 0u : (ar > 0 ? kBoundaryEnter : kBoundaryExit);
+      const std::uint32_t flags =
+          (!boundary ? 0u : (ar > 0 ? kBoundaryEnter : kBoundaryExit)) | (far ? kFarFace : 0u);
       for (int i = 0; i < 3; ++i) {
         fs.X[i] = X[i];
         fs.Y[i] = Y[i];
@@ -95,7 +133,7 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
       const PlaneFit qf = fit_plane(pa, pb, pc, q_of(pa), q_of(pb), q_of(pc));
       const PlaneFit pf = fit_plane(pa, pb, pc, p_of(pa, sa), p_of(pb, sb), p_of(pc, sc));
       // The reference point is the snapped vertex 0: evaluate the true planes there.
-      const double xa = double(X[0]) / kSubpixel, ya = double(Y[0]) / kSubpixel;
+      const double xa = double(plane_origin(X[0])) / kSubpixel, ya = double(plane_origin(Y[0])) / kSubpixel;
       fs.qx = static_cast<float>(qf.vx);
       fs.qy = static_cast<float>(qf.vy);
       fs.qa = static_cast<float>(q_of(pa) + qf.vx * (xa - pa.x) + qf.vy * (ya - pa.y));
@@ -107,6 +145,8 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
     empty += local_empty;
   });
   vs.empty_faces = empty.load();
+  std::sort(vs.far_faces.begin(), vs.far_faces.end(),
+            [](const FarFaceEdges& x, const FarFaceEdges& y) { return x.face < y.face; });
 
   // Target z: farthest vertex over each vertex's face use set, read at the face's leading
   // (nearest, lowest id on ties) vertex.

@@ -8,26 +8,38 @@
 #include "zsweep/core/big_vector.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
 #include "zsweep/raster/camera.hpp"
+#include "zsweep/raster/fixed_point.hpp"
 #include "zsweep/render/scene.hpp"
 
 namespace zs {
 
 // Entry flags: what compositing must know about the face an intersection came from.
-inline constexpr std::uint32_t kFaceIdMask = (1u << 30) - 1;
+inline constexpr std::uint32_t kFaceIdMask = (1u << 29) - 1;
+inline constexpr std::uint32_t kFarFace = 1u << 29;        // a vertex beyond the guard band
 inline constexpr std::uint32_t kBoundaryEnter = 1u << 30;  // boundary face, ray enters the mesh
 inline constexpr std::uint32_t kBoundaryExit = 1u << 31;   // boundary face, ray leaves the mesh
 
 // A face ready to rasterise. The planes give, at a pixel centre (px, py) in pixels,
-// q = qa + qx·(px − xa) + qy·(py − ya) and likewise p, where (xa, ya) is the snapped vertex 0.
+// q = qa + qx·(px − xa) + qy·(py − ya) and likewise p, where (xa, ya) is the snapped vertex 0
+// (plane_origin: clamped to ±2^15 pixels).
 // Orthographic: q is depth and p the normalised scalar. Perspective: q = 1/depth, p = s/depth.
 struct FaceSetup {
-  std::int32_t X[3], Y[3];  // snapped, ordered so area2 > 0
+  std::int32_t X[3], Y[3];  // snapped, ordered so area2 > 0 (clamped to the guard band if kFarFace)
   float qa, qx, qy;
   float pa, px, py;
-  std::uint32_t tag;        // face id | kBoundaryEnter / kBoundaryExit
+  std::uint32_t tag;        // face id | kFarFace | kBoundaryEnter / kBoundaryExit
   bool empty() const { return tag == kEmptyFace; }
   static constexpr std::uint32_t kEmptyFace = ~0u;  // zero snapped area or off-screen
 };
+
+// The exact coverage of a kFarFace: E_i = a_i·X + b_i·Y + c_i at a snapped pixel centre (X, Y),
+// top-left bias included; a centre is covered iff all three are ≥ 0.
+struct FarFaceEdges {
+  std::uint32_t face;
+  std::int64_t a[3], b[3];
+  Int128 c[3];
+};
+using FarFaces = std::vector<FarFaceEdges>;  // sorted by face id
 
 struct ViewSetup {
   BigVector<Vec3> screen;          // per vertex: (x, y, depth)
@@ -36,11 +48,12 @@ struct ViewSetup {
   // per face: the paper's target z when the face's nearest vertex is swept, i.e. the depth
   // of the farthest vertex of that vertex's face use set
   BigVector<float> face_target;
+  FarFaces far_faces;
   std::size_t empty_faces = 0;
   bool orthographic = true;
 };
 
-// Parallel over vertices and faces. Requires fewer than 2^30 faces.
+// Parallel over vertices and faces. Requires fewer than 2^29 faces.
 ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera& camera);
 
 }  // namespace zs

@@ -101,10 +101,12 @@ Image render_reference(const Scene& scene, const Camera& camera, const Reference
       behind |= !(p.z > 0);
     }
     if (behind && !camera.orthographic()) continue;  // the fitted view keeps the mesh in front
-    c.x0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
-    c.x1 = std::min(W - 1, static_cast<int>(std::floor(xmax - 0.5)));
-    c.y0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
-    c.y1 = std::min(H - 1, static_cast<int>(std::floor(ymax - 0.5)));
+    // Clamped in double: at extreme zooms the box is far beyond int.
+    const auto column = [](double v, int n) { return static_cast<int>(std::clamp(v, -1.0, double(n))); };
+    c.x0 = std::max(0, column(std::ceil(xmin - 0.5), W));
+    c.x1 = std::min(W - 1, column(std::floor(xmax - 0.5), W));
+    c.y0 = std::max(0, column(std::ceil(ymin - 0.5), H));
+    c.y1 = std::min(H - 1, column(std::floor(ymax - 0.5), H));
     if (c.x0 > c.x1 || c.y0 > c.y1) continue;
     bool degenerate = false;
     for (int k = 0; k < 4; ++k) {

@@ -40,9 +40,9 @@ struct Worker {
   std::vector<TileRecord> records;
   double busy_s = 0;
 
-  Worker(const Integrator& integrator, const Camera& camera, const MeshTopology& topo, float opaque_below,
-         std::size_t vertices, std::size_t faces)
-      : sweeper(nodes, integrator, camera, topo.face_cells.data(), opaque_below),
+  Worker(const Integrator& integrator, const Camera& camera, const MeshTopology& topo, const ViewSetup& view,
+         float opaque_below, std::size_t vertices, std::size_t faces)
+      : sweeper(nodes, integrator, camera, topo.face_cells.data(), view.far_faces, opaque_below),
         vertex_stamp(vertices, ~0u),
         face_stamp(faces, ~0u) {}
 };
@@ -102,7 +102,7 @@ struct FrameSweep {
     const int threads = std::max(1, options.threads);
     std::vector<std::unique_ptr<Worker<Ortho, Nodes, Integrator>>> workers;
     for (int w = 0; w < threads; ++w)
-      workers.push_back(std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, topo, opaque_below(), scene.mesh->vertex_count(),
+      workers.push_back(std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, topo, view, opaque_below(), scene.mesh->vertex_count(),
                                                                use_octree ? topo.face_count() : 0));
 
     const auto t_sweep = Clock::now();
@@ -164,7 +164,7 @@ struct FrameSweep {
 
   void run_original() {
     const TetMesh& mesh = *scene.mesh;
-    auto worker = std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, topo, opaque_below(), 0, 0);
+    auto worker = std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, topo, view, opaque_below(), 0, 0);
     observe_begin(0);
     const auto t_sweep = Clock::now();
     TileRecord rec;

@@ -37,9 +37,15 @@ class TileSweeper {
   // Early ray termination: a pixel whose transmittance has fallen to `opaque_below` or less
   // takes no more entries and integrates nothing more (0: never).
   // `face_cells`: the two cells of each face (MeshTopology::face_cells), to order coincident faces.
+  // `far_faces`: the frame's exact edges of faces beyond the guard band.
   TileSweeper(Nodes& nodes, const Integrator& integrator, const Camera& camera,
-              const std::array<CellId, 2>* face_cells, float opaque_below = 0)
-      : nodes_(nodes), integrator_(integrator), camera_(camera), face_cells_(face_cells), opaque_below_(opaque_below) {}
+              const std::array<CellId, 2>* face_cells, const FarFaces& far_faces, float opaque_below = 0)
+      : nodes_(nodes),
+        integrator_(integrator),
+        camera_(camera),
+        face_cells_(face_cells),
+        far_faces_(far_faces),
+        opaque_below_(opaque_below) {}
 
   void begin(const PixelRect& rect) {
     rect_ = rect;
@@ -65,18 +71,21 @@ class TileSweeper {
   void project(const FaceSetup& face, float near) {
     ++counts_.faces_projected;
     const std::uint32_t tag = face.tag;
-    rasterize_face_spans(face, rect_, [&](int y, int x0, int x1) {
-      const FaceRow<Orthographic> row(face, y);
-      std::size_t p = static_cast<std::size_t>(y - rect_.y0) * rect_.width() + (x0 - rect_.x0);
-      for (int x = x0; x < x1; ++x, ++p) {
-        FaceSample fs = row.at(x);
-        if (!(fs.depth >= near)) [[unlikely]] {
-          fs.depth = near;
-          ++counts_.entries_clamped;
-        }
-        insert(p, fs, tag);
-      }
-    });
+    rasterize_face_spans(
+        face, rect_,
+        [&](int y, int x0, int x1) {
+          const FaceRow<Orthographic> row(face, y);
+          std::size_t p = static_cast<std::size_t>(y - rect_.y0) * rect_.width() + (x0 - rect_.x0);
+          for (int x = x0; x < x1; ++x, ++p) {
+            FaceSample fs = row.at(x);
+            if (!(fs.depth >= near)) [[unlikely]] {
+              fs.depth = near;
+              ++counts_.entries_clamped;
+            }
+            insert(p, fs, tag);
+          }
+        },
+        &far_faces_);
   }
 
   // Composites every segment whose back entry lies strictly nearer than `depth`: no face
@@ -283,6 +292,7 @@ class TileSweeper {
   const Integrator& integrator_;
   const Camera& camera_;
   const std::array<CellId, 2>* face_cells_;
+  const FarFaces& far_faces_;
   float opaque_below_;
   PixelRect rect_;
   std::vector<PixelNode*> head_, tail_;  // nearest and deepest entry of each pixel
