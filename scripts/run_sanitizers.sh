@@ -4,6 +4,11 @@
 # (schedulers, allocators, thread counts, per-thread stats and counters, the hard cases).
 # Usage: scripts/run_sanitizers.sh [asan|tsan|all]   (default: all). Installs nothing beyond
 # scripts/install_deps.sh (gcc's own sanitizer runtimes). Any report fails the run.
+# Cost from a clean build tree on 2 cores (2026-12-12, cores shared with other builds, load ~3-4):
+# asan 1246 s (179 tests), tsan 534 s (63 test cases); projected ~1.8x less on a quiet machine.
+# .ci/run runs each after the normal tests only when its estimate fits in the rest of its
+# 30-minute budget: both on a quiet machine; under load asan (or, in between, tsan) is skipped
+# with a message on stderr, and the full coverage is then this script run by hand.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what="${1:-all}"
