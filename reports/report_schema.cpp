@@ -13,7 +13,7 @@ namespace zs::reports {
 const std::vector<std::string>& report_kinds() {
   static const std::vector<std::string> kinds{"frame",         "scaling",       "simulation",        "simulator-check",
                                               "optics",        "cache-profile", "dataset-sizes",     "scaling-series",
-                                              "policy-comparison", "repro"};
+                                              "policy-comparison", "adaptive-check", "repro"};
   return kinds;
 }
 

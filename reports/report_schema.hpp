@@ -16,7 +16,7 @@ namespace zs::reports {
 inline constexpr int kSchemaVersion = 1;
 
 // "frame", "scaling", "simulation", "simulator-check", "optics", "cache-profile", and the repro's
-// "dataset-sizes", "scaling-series", "policy-comparison", "repro".
+// "dataset-sizes", "scaling-series", "policy-comparison", "adaptive-check", "repro".
 const std::vector<std::string>& report_kinds();
 
 // Hardware counters are optional on a machine, never optional in a report: the block says

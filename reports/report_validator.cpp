@@ -173,6 +173,19 @@ class Checker {
     });
   }
 
+  void adaptive_check(const json& r, const std::string& at) {
+    field(r, at, "tolerance", Type::Number);
+    field(r, at, "all_won", Type::Boolean);
+    objects(r, at, "cases", [&](const json& c, const std::string& cp) {
+      field(c, cp, "dataset", Type::String);
+      fields(c, cp, {"size", "wins", "strict_wins", "count"}, Type::Integer);
+      objects(c, cp, "tilings", [&](const json& t, const std::string& tp) {
+        field(t, tp, "tiling", Type::String);
+        fields(t, tp, {"work_s", "max_repeat_spread"}, Type::Number);
+      });
+    });
+  }
+
   void repro(const json& r, const std::string& at) {
     one_of(r, at, "mode", {"quick", "full"});
     field(r, at, "stand_ins", Type::Boolean);
@@ -263,6 +276,7 @@ std::vector<std::string> validate_report(const json& report) {
     else if (k == "dataset-sizes") c.dataset_sizes(*results, "results");
     else if (k == "scaling-series") c.scaling_series(*results, "results");
     else if (k == "policy-comparison") c.policy_comparison(*results, "results");
+    else if (k == "adaptive-check") c.adaptive_check(*results, "results");
     else if (k == "repro") c.repro(*results, "results");
   }
   return c.problems;

@@ -66,8 +66,8 @@ DatasetRole dataset_role(const std::string& role, bool have_data) {
 }
 
 const std::vector<std::string>& repro_experiment_ids() {
-  static const std::vector<std::string> ids{"table2", "table1",   "fig6",     "fig3",  "fig4",
-                                            "fig5",   "simcheck", "policies", "optics"};
+  static const std::vector<std::string> ids{"table2",   "table1",   "fig6",     "fig3",  "fig4", "fig5",
+                                            "simcheck", "adaptive", "policies", "optics"};
   return ids;
 }
 
@@ -117,6 +117,11 @@ ReproPlan make_repro_plan(ReproMode mode, bool have_data, unsigned cores, const 
   p.fig5_tilings = {"8x8", "16x16", "32x32", "adaptive"};
   p.fig5_processors = {1, 2, 4, 8, 16, 32, 64};
 
+  p.adaptive_roles = {"post", "spx2"};
+  p.adaptive_uniform = {"8x8", "16x16", "32x32", "64x64"};
+  p.adaptive_sizes = quick ? std::vector<int>{128, 256} : std::vector<int>{512, 1024};
+  p.adaptive_processors = range(2, 64);
+
   p.policy_roles = {"post", "spx2"};
   p.policy_schedulers = {"static", "dynamic", "work-stealing"};
   p.policy_tilings = quick ? std::vector<std::string>{"16x16", "adaptive"} : p.fig5_tilings;
@@ -143,6 +148,8 @@ ReproPlan make_repro_plan(ReproMode mode, bool have_data, unsigned cores, const 
       s = quick ? 8 : 45;
     else if (id == "fig5")
       s = quick ? 12 : 60;
+    else if (id == "adaptive")
+      s = quick ? 10 : 150;
     else if (id == "policies")
       s = quick ? 25 : 200;
     else if (id == "optics")

@@ -26,7 +26,7 @@ DatasetRole dataset_role(const std::string& role, bool have_data);
 
 // Experiment ids, in the order they run and appear in the summary.
 const std::vector<std::string>&
-repro_experiment_ids();  // table2, table1, fig6, fig3, fig4, fig5, simcheck, policies, optics
+repro_experiment_ids();  // table2, table1, fig6, fig3, fig4, fig5, simcheck, adaptive, policies, optics
 
 struct ReproPlan {
   ReproMode mode = ReproMode::Full;
@@ -71,6 +71,11 @@ struct ReproPlan {
   int policy_size = 512;
   int policy_repeats = 1;
   int policy_sim_processors = 16;
+
+  // Adaptive against the best uniform tiling: imbalance at every p, simulated from 1-thread costs.
+  std::vector<std::string> adaptive_roles, adaptive_uniform;
+  std::vector<int> adaptive_sizes, adaptive_processors;  // processors: 2..64
+  double adaptive_tolerance = 1e-3;
 
   // Speed against error (zsweep optics' experiment).
   std::vector<std::string> optics_roles;

@@ -292,6 +292,17 @@ std::string simcheck_paragraph(const json& r) {
          " This check is what the simulated points of Table 1 and Figs. 4–6 rest on.";
 }
 
+std::string adaptive_paragraph(const json& r) {
+  std::string p = "Adaptive tiling at or below the best uniform tiling's load imbalance (+" +
+                  fmt("%.0e", r["tolerance"].get<double>()) + ") at: ";
+  for (const json& c : r["cases"])
+    p += c["label"].get<std::string>() + " " + size_text(c["size"]) + " " + std::to_string(c["wins"].get<int>()) +
+         "/" + std::to_string(c["count"].get<int>()) + " (strictly below " +
+         std::to_string(c["strict_wins"].get<int>()) + "), ";
+  p.resize(p.size() - 2);
+  return p + " processor counts from 2 to 64 (simulated from 1-thread tile costs). ";
+}
+
 std::string policies_paragraph(const json& r) {
   std::string p = "Fastest combination per dataset: ";
   for (const json& f : r["fastest"])
@@ -349,6 +360,8 @@ std::string experiment_paragraph(const ReproArtefact& a) {
       p = fig5_paragraph(r);
     else if (a.id == "simcheck")
       p = simcheck_paragraph(r);
+    else if (a.id == "adaptive")
+      p = adaptive_paragraph(r);
     else if (a.id == "policies")
       p = policies_paragraph(r);
     else if (a.id == "optics")

@@ -16,6 +16,7 @@
 #include "reports/report_schema.hpp"
 #include "reports/repro_fig3.hpp"
 #include "reports/repro_figs45.hpp"
+#include "reports/repro_adaptive.hpp"
 #include "reports/repro_policies.hpp"
 #include "reports/repro_summary.hpp"
 #include "reports/repro_table1.hpp"
@@ -126,13 +127,28 @@ nlohmann::json read_json(const std::string& path) {
 int resummarize(const std::string& out, const std::string& command) {
   const nlohmann::json index = read_json(out + "/repro.json");
   const nlohmann::json& r = index.at("results");
+  nlohmann::json entries = r.at("artefacts");
+  // An experiment run later on its own (zsweep repro --only ID, its ID.json and ID.md copied
+  // in) joins the summary too, in the canonical order.
+  for (const std::string& id : repro_experiment_ids()) {
+    const bool listed = std::any_of(entries.begin(), entries.end(), [&](const nlohmann::json& e) { return e.at("experiment") == id; });
+    if (!listed && fs::exists(out + "/" + id + ".json") && fs::exists(out + "/" + id + ".md"))
+      entries.push_back({{"experiment", id},
+                         {"title", read_json(out + "/" + id + ".json").at("results").value("title", id)},
+                         {"json", id + ".json"},
+                         {"markdown", id + ".md"}});
+  }
+  const auto& order = repro_experiment_ids();
+  std::stable_sort(entries.begin(), entries.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
+    return std::find(order.begin(), order.end(), a.at("experiment")) < std::find(order.begin(), order.end(), b.at("experiment"));
+  });
   std::vector<std::string> ids;
-  for (const auto& a : r.at("artefacts")) ids.push_back(a.at("experiment"));
+  for (const auto& a : entries) ids.push_back(a.at("experiment"));
   ReproPlan plan = make_repro_plan(r.at("mode") == "quick" ? ReproMode::Quick : ReproMode::Full,
                                    !r.at("stand_ins").get<bool>(), r.value("measured_up_to", 1u), ids);
   plan.views = r.value("views", plan.views);
   std::vector<ReproArtefact> artefacts;
-  for (const auto& e : r.at("artefacts")) {
+  for (const auto& e : entries) {
     const std::string json_file = e.at("json");
     ReproArtefact a = make_artefact(e.at("experiment"), e.at("title"), "", read_json(out + "/" + json_file));
     a.stem = json_file.substr(0, json_file.size() - 5);
@@ -176,7 +192,7 @@ int cmd_repro(int argc, char** argv) {
             "a 128² cache simulation (about 3 minutes on 2 cores)")
       .option("only", "LIST",
               "run only these experiments (comma-separated; derived ones bring their sources): "
-              "table2,table1,fig6,fig3,fig4,fig5,simcheck,policies,optics")
+              "table2,table1,fig6,fig3,fig4,fig5,simcheck,adaptive,policies,optics")
       .option("views", "N", "views for Table 1 (default: 10, --quick: 2)")
       .option("cores", "N", "measure processor counts up to N, simulate beyond (default: the hardware threads)")
       .flag("stand-ins", "use the generated stand-ins even when the data directory is there")
@@ -268,7 +284,9 @@ int cmd_repro(int argc, char** argv) {
         progress.begin("simcheck", "simulator check from Figs. 4 and 5", 1);
         keep(simulator_check_artefact(ctx, fig4.frames, fig5.frames));
         progress.end();
-      } else if (id == "policies")
+      } else if (id == "adaptive")
+        keep(run_adaptive(ctx));
+      else if (id == "policies")
         keep(run_policies(ctx));
       else if (id == "optics")
         keep(optics_artefact(ctx));

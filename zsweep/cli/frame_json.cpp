@@ -47,6 +47,7 @@ nlohmann::json tiles_json(const std::vector<TileRecord>& tiles) {
     j["worker"] = t.worker;
     j["start_s"] = t.start_s;
     j["end_s"] = t.end_s;
+    j["cpu_s"] = t.cpu_s;
     j["composite_s"] = t.composite_s;
     j["candidate_faces"] = t.candidate_faces;
     a.push_back(std::move(j));

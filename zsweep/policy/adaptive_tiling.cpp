@@ -97,11 +97,12 @@ constexpr std::size_t kMaxTiles = 1 << 14;
 // every tile that costs more than 1/kTailProcessors of the work scheduled after it makes the
 // tail taper geometrically, so that up to kTailProcessors workers still finish together
 // (guided self-scheduling, but fixed in the tiling and so the same for every thread count).
-// It adds about kTailProcessors·ln(total / smallest tile) small tiles.
-// Tiles below 2×2 cells are not split for it: their per-tile overheads (clearing the pixel
-// lists, setting up each face again) would outweigh what a finer tail gains.
-constexpr double kTailProcessors = 64;
-constexpr int kTailMinCells = 4;
+// It adds about kTailProcessors·ln(total / smallest tile) small tiles, down to one cost-map
+// cell. Stopping at 2×2 cells with kTailProcessors = 64 left Post's last tiles ~4x costlier
+// and its imbalance above 64x64 uniform tiles' at 10-30 processors; this costs ~1% more work
+// (reports/results/repro/adaptive.md; 4-pixel cells, tried too, lost elsewhere).
+constexpr double kTailProcessors = 256;
+constexpr int kTailMinCells = 1;
 
 void taper_tail(const CostMap& m, std::vector<CellRect>& tiles) {
   for (;;) {

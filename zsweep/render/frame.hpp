@@ -15,6 +15,7 @@ struct TileRecord {
   PixelRect rect;
   int worker = 0;
   double start_s = 0, end_s = 0;  // from the start of the sweep phase
+  double cpu_s = 0;               // the worker thread's CPU time in the tile (not descheduled time)
   double composite_s = 0;         // inside compositing passes
   std::uint64_t candidate_faces = 0;  // after culling
   SweepCounts counts;

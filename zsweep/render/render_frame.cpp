@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -23,6 +24,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// On a shared machine a tile's wall time includes time the worker was descheduled; its thread
+// CPU time does not, which is what the schedule simulator should be fed.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 // Sort key: non-negative float depths order like their bit patterns; the id breaks ties.
 std::uint64_t depth_key(float depth, std::uint32_t id) {
@@ -113,6 +122,7 @@ struct FrameSweep {
       rec.worker = w;
       observe_begin(w);
       const auto t0 = Clock::now();
+      const double cpu0 = thread_cpu_seconds();
       rec.start_s = seconds_between(t_sweep, t0);
       me.keys.clear();
       if (use_octree) {
@@ -152,6 +162,7 @@ struct FrameSweep {
       rec.composite_s += seconds_between(tc, Clock::now());
       rec.counts = me.sweeper.counts();
       rec.counts.vertices_swept = vertices;
+      rec.cpu_s = thread_cpu_seconds() - cpu0;
       const auto t1 = Clock::now();
       rec.end_s = seconds_between(t_sweep, t1);
       me.busy_s += seconds_between(t0, t1);
@@ -167,6 +178,7 @@ struct FrameSweep {
     auto worker = std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, topo, view, opaque_below(), 0, 0);
     observe_begin(0);
     const auto t_sweep = Clock::now();
+    const double cpu0 = thread_cpu_seconds();  // the parallel sort's helpers not counted
     TileRecord rec;
     rec.rect = {0, 0, camera.width(), camera.height()};
     std::vector<std::uint64_t>& order = worker->keys;
@@ -203,6 +215,7 @@ struct FrameSweep {
     rec.counts = sweeper.counts();
     rec.counts.vertices_swept = order.size();
     rec.candidate_faces = topo.face_count();
+    rec.cpu_s = thread_cpu_seconds() - cpu0;
     rec.end_s = seconds_between(t_sweep, Clock::now());
     worker->busy_s = rec.end_s;
     observe_end(0, rec);
