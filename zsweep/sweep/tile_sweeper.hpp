@@ -204,8 +204,8 @@ class TileSweeper {
     head_[p] = node;
   }
 
-  // Entries within a few float ulps of each other (coincident faces of different cells: a
-  // zero-volume cell, a seam, a sliver thinner than float resolves) reach the list in the
+  // Near-tied entries (coincident faces of different cells: a zero-volume cell, a seam, a
+  // sliver thinner than float resolves, a pair that snapping inverted) reach the list in the
   // order rounding gives them, but a segment must lie inside one cell. Among the cluster of
   // near-tied entries after `node`, the one that leaves the cell the ray is in goes first.
   // Decided only when the cluster is complete (all of it below `final_below`), so the order
