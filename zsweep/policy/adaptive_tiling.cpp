@@ -61,13 +61,14 @@ struct CellRect {
 
 // The cut of r that best halves its cost (prefix cost is monotone along the longer axis);
 // false when r is one cell wide along it.
-bool split_in_two(const CostMap& m, const CellRect& r, CellRect& a, CellRect& b) {
+bool split_in_two(const CostMap& m, const CellRect& r, CellRect& a, CellRect& b, int stride = 1) {
   const bool wide = r.i1 - r.i0 >= r.j1 - r.j0;
   const int lo = wide ? r.i0 : r.j0, hi = wide ? r.i1 : r.j1;
-  if (hi - lo < 2) return false;
-  int best = lo + 1;
+  const int first = (lo / stride + 1) * stride;  // cuts on multiples of the stride only
+  if (first >= hi) return false;
+  int best = first;
   double best_gap = INFINITY;
-  for (int k = lo + 1; k < hi; ++k) {
+  for (int k = first; k < hi; k += stride) {
     const double left = wide ? m.sum(r.i0, r.j0, k, r.j1) : m.sum(r.i0, r.j0, r.i1, k);
     const double gap = std::fabs(2 * left - r.cost);
     if (gap < best_gap) {
@@ -97,11 +98,12 @@ constexpr std::size_t kMaxTiles = 1 << 14;
 // every tile that costs more than 1/kTailProcessors of the work scheduled after it makes the
 // tail taper geometrically, so that up to kTailProcessors workers still finish together
 // (guided self-scheduling, but fixed in the tiling and so the same for every thread count).
-// It adds about kTailProcessors·ln(total / smallest tile) small tiles, down to one cost-map
-// cell. Stopping at 2×2 cells with kTailProcessors = 64 left Post's last tiles ~4x costlier
-// and its imbalance above 64x64 uniform tiles' at 10-30 processors; this costs ~1% more work
-// (reports/results/repro/adaptive.md; 4-pixel cells, tried too, lost elsewhere).
-constexpr double kTailProcessors = 256;
+// It adds about kTailProcessors·ln(total / smallest tile) small tiles, down to half a cell
+// (the cost map is kept at half the cell size for it; the main split cuts on whole cells).
+// Stopping at 2×2 cells left Post's last tiles ~4x costlier and its imbalance above 64x64
+// uniform tiles' at 10-30 processors; whole 8-px cells still lost at 3 of 252 points
+// (reports/results/repro/adaptive.md), and 4-px cells for the main split too lost Post 512².
+constexpr double kTailProcessors = 128;
 constexpr int kTailMinCells = 1;
 
 void taper_tail(const CostMap& m, std::vector<CellRect>& tiles) {
@@ -132,7 +134,10 @@ void taper_tail(const CostMap& m, std::vector<CellRect>& tiles) {
 }  // namespace
 
 AdaptiveTiles adaptive_tiles(const ViewSetup& view, int W, int H, double max_share, const TileCost& cost, int cell) {
-  const CostMap m = build_cost_map(view, W, H, cost, cell);
+  // The map is kept at half the cell size: the main split cuts on whole cells, the tail may
+  // split a costly cell once more.
+  const int fine = std::max(1, cell / 2), stride = cell / fine;
+  const CostMap m = build_cost_map(view, W, H, cost, fine);
   const double total = m.sum(0, 0, m.cw, m.ch);
   const double limit = max_share * total;
   std::priority_queue<CellRect> open;
@@ -142,7 +147,7 @@ AdaptiveTiles adaptive_tiles(const ViewSetup& view, int W, int H, double max_sha
     const CellRect r = open.top();
     open.pop();
     CellRect a, b;
-    if (r.cost <= limit || open.size() + done.size() + 1 >= kMaxTiles || !split_in_two(m, r, a, b)) {
+    if (r.cost <= limit || open.size() + done.size() + 1 >= kMaxTiles || !split_in_two(m, r, a, b, stride)) {
       done.push_back(r);
       continue;
     }
@@ -152,7 +157,7 @@ AdaptiveTiles adaptive_tiles(const ViewSetup& view, int W, int H, double max_sha
   taper_tail(m, done);
   AdaptiveTiles out;
   for (const CellRect& r : done) {
-    out.tiles.push_back({r.i0 * cell, r.j0 * cell, std::min(W, r.i1 * cell), std::min(H, r.j1 * cell)});
+    out.tiles.push_back({r.i0 * fine, r.j0 * fine, std::min(W, r.i1 * fine), std::min(H, r.j1 * fine)});
     out.estimated_s.push_back(r.cost);
   }
   return out;
