@@ -1,7 +1,6 @@
 #include "reports/repro_adaptive.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "reports/metrics.hpp"
 #include "reports/report_blocks.hpp"
@@ -15,17 +14,21 @@ using nlohmann::json;
 
 namespace {
 
-// Tile costs in schedule order: each tile's least thread CPU time over the repeats. Noise on a
-// shared machine only ever adds (descheduling, other jobs' cache traffic), so the minimum is
-// the best estimate of what the tile costs alone.
-std::vector<double> least_tile_costs(const std::vector<Frame>& repeats) {
+// One frame's tile costs (thread CPU time) in schedule order.
+std::vector<double> tile_cpu_costs(const Frame& f) {
   std::vector<double> cost;
-  for (const Frame& f : repeats) {
-    const std::vector<TileRecord> tiles = in_schedule_order(f.tiles);
-    if (cost.empty()) cost.assign(tiles.size(), std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < tiles.size(); ++i) cost[i] = std::min(cost[i], tiles[i].cpu_s);
-  }
+  for (const TileRecord& t : in_schedule_order(f.tiles)) cost.push_back(t.cpu_s);
   return cost;
+}
+
+// Each tile's least cost over the repeats. Noise on a shared machine only ever adds
+// (descheduling, other jobs' cache traffic), so the minimum is the best estimate of what the
+// tile costs alone.
+std::vector<double> least_costs(const std::vector<std::vector<double>>& repeats) {
+  std::vector<double> least = repeats.front();
+  for (const std::vector<double>& r : repeats)
+    for (std::size_t i = 0; i < least.size(); ++i) least[i] = std::min(least[i], r[i]);
+  return least;
 }
 
 double work_of(const std::vector<double>& cost) {
@@ -45,7 +48,6 @@ json case_json(const ReproContext& ctx, const DatasetRole& r, int size, const st
                const std::vector<int>& processors, double tolerance) {
   json tilings = json::array(), best = json::array(), adaptive = json::array(), losses = json::array();
   std::vector<std::vector<double>> imbalance(traces.size()), makespan(traces.size());
-  json spread = json::array();
   for (std::size_t t = 0; t < traces.size(); ++t) {
     for (int p : processors) {
       const SimResult s = simulate_schedule(SchedulerKind::Dynamic, traces[t].cost, p, ctx.sim);
@@ -160,8 +162,8 @@ ReproArtefact run_adaptive(ReproContext& ctx) {
       for (std::size_t t = 0; t < tilings.size(); ++t) {
         traces[t].tiling = tilings[t];
         traces[t].tiles = frames[t].front().tiles.size();
-        traces[t].cost = least_tile_costs(frames[t]);
-        for (const Frame& f : frames[t]) traces[t].each.push_back(least_tile_costs({f}));
+        for (const Frame& f : frames[t]) traces[t].each.push_back(tile_cpu_costs(f));
+        traces[t].cost = least_costs(traces[t].each);
       }
       json c = case_json(ctx, r, size, traces, plan.adaptive_processors, plan.adaptive_tolerance);
       all_won &= c["wins"] == c["count"];
