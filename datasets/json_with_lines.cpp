@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/input_error.hpp"
+#include "datasets/text_scanner.hpp"
 
 namespace zs {
 namespace {
@@ -150,23 +151,7 @@ class TreeBuilder {
 
 }  // namespace
 
-std::string json_text_for_message(const std::string& text) {
-  constexpr std::size_t kMaxShown = 60;
-  std::string out;
-  for (std::size_t i = 0; i < text.size() && i < kMaxShown; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c != 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      static const char* kHex = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  if (text.size() > kMaxShown) out += "...";
-  return out;
-}
+std::string json_text_for_message(const std::string& text) { return escaped_for_message(text, 60, true); }
 
 const JsonNode* JsonNode::find(const std::string& key) const {
   for (const auto& [name, value] : members)

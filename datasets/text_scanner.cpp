@@ -43,12 +43,11 @@ bool parse_here(std::string_view text, std::size_t& pos, T& value) {
 
 }  // namespace
 
-std::string quote_token(std::string_view tok) {
-  constexpr std::size_t kMaxShown = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < tok.size() && i < kMaxShown; ++i) {
-    const unsigned char c = static_cast<unsigned char>(tok[i]);
-    if (c >= 0x20 && c < 0x7f) {
+std::string escaped_for_message(std::string_view text, std::size_t max_shown, bool keep_high) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < max_shown; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c != 0x7f && (keep_high || c < 0x80)) {
       out += static_cast<char>(c);
     } else {
       static const char* kHex = "0123456789abcdef";
@@ -57,9 +56,11 @@ std::string quote_token(std::string_view tok) {
       out += kHex[c & 15];
     }
   }
-  if (tok.size() > kMaxShown) out += "...";
-  return out + "'";
+  if (text.size() > max_shown) out += "...";
+  return out;
 }
+
+std::string quote_token(std::string_view tok) { return "'" + escaped_for_message(tok, 40, false) + "'"; }
 
 TextScanner::TextScanner(std::string_view text, std::string file, bool hash_comments)
     : text_(text), file_(std::move(file)), hash_comments_(hash_comments) {}

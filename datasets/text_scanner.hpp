@@ -80,8 +80,12 @@ class TextScanner {
   std::size_t index_ = 0, count_ = 0;
 };
 
-// Quotes a token for a message, shortened and with unprintable bytes escaped, so that binary
-// garbage cannot make the message unreadable.
+// Text as a message may show it: at most `max_shown` bytes (then "..."), control bytes and
+// DEL escaped as \xNN, bytes of 0x80 and up too unless `keep_high` (UTF-8 text), so that
+// binary garbage or a NUL cannot make the message unreadable or cut it short.
+std::string escaped_for_message(std::string_view text, std::size_t max_shown, bool keep_high);
+
+// Quotes a token for a message: escaped_for_message in single quotes, 40 bytes, high bytes escaped.
 std::string quote_token(std::string_view tok);
 
 }  // namespace zs

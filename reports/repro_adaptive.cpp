@@ -99,7 +99,7 @@ json case_json(const ReproContext& ctx, const DatasetRole& r, int size, const st
           {"losses", losses}};
 }
 
-std::string case_markdown(const json& c) {
+std::string case_markdown(const json& c, double tolerance) {
   const std::vector<int> shown = {2, 4, 8, 12, 16, 24, 32, 48, 64};
   const json& tilings = c["tilings"];
   std::vector<std::string> header{"p"};
@@ -115,7 +115,7 @@ std::string case_markdown(const json& c) {
     const json& b = c["best_uniform"][i];
     row.push_back(b["tiling"].get<std::string>());
     const double ai = c["adaptive_imbalance"][i], bi = b["imbalance"];
-    row.push_back(ai < bi ? "yes" : ai <= bi + 1e-3 ? "tie (within 1e-3)" : "NO");
+    row.push_back(ai < bi ? "yes" : ai <= bi + tolerance ? "tie (within " + fmt("%.0e", tolerance) + ")" : "NO");
     rows.push_back(row);
   }
   std::string work;
@@ -125,7 +125,7 @@ std::string case_markdown(const json& c) {
   double spread = 0;
   for (const json& t : tilings) spread = std::max(spread, t["max_repeat_spread"].get<double>());
   return "## " + c["label"].get<std::string>() + " at " + size_text(c["size"]) + "\n\n" + markdown_table(header, rows) +
-         "\nAdaptive at or below the best uniform tiling (+1e-3) at " + std::to_string(c["wins"].get<int>()) + " of " +
+         "\nAdaptive at or below the best uniform tiling (+" + fmt("%.0e", tolerance) + ") at " + std::to_string(c["wins"].get<int>()) + " of " +
          std::to_string(c["count"].get<int>()) + " processor counts (2-64), strictly below at " +
          std::to_string(c["strict_wins"].get<int>()) + ". Work (sum of least tile costs): " + work +
          ". Largest repeat-to-repeat spread of one tiling's imbalance: " + fmt("%.4f", spread) + ".\n\n";
@@ -167,7 +167,7 @@ ReproArtefact run_adaptive(ReproContext& ctx) {
       }
       json c = case_json(ctx, r, size, traces, plan.adaptive_processors, plan.adaptive_tolerance);
       all_won &= c["wins"] == c["count"];
-      markdown += case_markdown(c);
+      markdown += case_markdown(c, plan.adaptive_tolerance);
       results_cases.push_back(std::move(c));
     }
   }

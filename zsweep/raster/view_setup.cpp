@@ -91,12 +91,13 @@ ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Ca
       std::int32_t Y[3] = {snap(a.y), snap(b.y), snap(c.y)};
       const bool far = beyond_guard(a.x) || beyond_guard(b.x) || beyond_guard(c.x) || beyond_guard(a.y) ||
                        beyond_guard(b.y) || beyond_guard(c.y);
-      std::int64_t FX[3] = {X[0], X[1], X[2]}, FY[3] = {Y[0], Y[1], Y[2]};
+      // Far faces only: their exact coordinates and orientation, in 128 bits.
+      std::int64_t FX[3] = {}, FY[3] = {};
       if (far) {
         FX[0] = snap_far(a.x), FX[1] = snap_far(b.x), FX[2] = snap_far(c.x);
         FY[0] = snap_far(a.y), FY[1] = snap_far(b.y), FY[2] = snap_far(c.y);
       }
-      const int ar = area2_sign(FX, FY);
+      const std::int64_t ar = far ? area2_sign(FX, FY) : area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);  // sign only
       const bool off_screen = std::max({a.x, b.x, c.x}) < 0 || std::min({a.x, b.x, c.x}) > W ||
                               std::max({a.y, b.y, c.y}) < 0 || std::min({a.y, b.y, c.y}) > H;
       if (ar == 0 || off_screen) {

@@ -166,7 +166,7 @@ class TileSweeper {
     // still unprojected can land within a tie of them.
     const float final_below = std::isinf(depth) ? depth : depth - kTieTolerance * std::fabs(depth);
     if (last_tag_[p] == kNoTag && node->next && near_tie(node->depth, node->next->depth)) [[unlikely]] {
-      node = first_in_cell(p, final_below);
+      node = next_in_cell(p, nullptr, final_below);
       if (!node) return;
     }
     float* light = &light_[p * 4];
@@ -207,51 +207,30 @@ class TileSweeper {
   // Near-tied entries (coincident faces of different cells: a zero-volume cell, a seam, a
   // sliver thinner than float resolves, a pair that snapping inverted) reach the list in the
   // order rounding gives them, but a segment must lie inside one cell. Among the cluster of
-  // near-tied entries after `node`, the one that leaves the cell the ray is in goes first.
-  // Decided only when the cluster is complete (all of it below `final_below`), so the order
-  // does not depend on when a compositing pass comes: returns nullptr until then.
+  // near-tied entries after `node` (nullptr: at the head, where the ray comes from outside
+  // the mesh), the one that leaves the cell the ray is in goes first. Decided only when the
+  // cluster is complete (all of it below `final_below`), so the order does not depend on when
+  // a compositing pass comes: returns nullptr until then.
   PixelNode* next_in_cell(std::size_t p, PixelNode* node, float final_below) {
-    PixelNode* first = node->next;
+    PixelNode* first = node ? node->next : head_[p];
     PixelNode* end = first;
     while (end && near_tie(first->depth, end->depth)) {
       if (!(end->depth < final_below)) return nullptr;
       end = end->next;
     }
-    const CellId cell = cell_after(p, node);
+    const CellId cell = node ? cell_after(p, node) : kNoCell;
     if (cell == kUnknownCell) return first;
     for (PixelNode* e = first; e != end; e = e->next) {
       const std::array<CellId, 2>& c = face_cells_[e->tag & kFaceIdMask];
-      if (c[0] != cell && c[1] != cell) continue;
+      if (c[0] != cell && c[1] != cell) continue;  // kNoCell: a boundary face
       if (e != first) {
         // Where rounding or snapping inverted the pair, the cell boundary is the nearer depth.
         e->depth = first->depth;
-        move_after(p, node, e);
+        move_before(p, first, e);
       }
       return e;
     }
     return first;
-  }
-
-  // The same for a pixel's first entry, where the ray comes from outside the mesh: a boundary
-  // face of the near-tied cluster at the head goes first.
-  PixelNode* first_in_cell(std::size_t p, float final_below) {
-    PixelNode* head = head_[p];
-    for (PixelNode* e = head; e && near_tie(head->depth, e->depth); e = e->next)
-      if (!(e->depth < final_below)) return nullptr;
-    for (PixelNode* e = head; e && near_tie(head->depth, e->depth); e = e->next) {
-      if (face_cells_[e->tag & kFaceIdMask][1] != kNoCell) continue;
-      if (e != head) {
-        e->depth = head->depth;
-        e->prev->next = e->next;
-        (e->next ? e->next->prev : tail_[p]) = e->prev;
-        e->prev = nullptr;
-        e->next = head;
-        head->prev = e;
-        head_[p] = e;
-      }
-      return e;
-    }
-    return head;
   }
 
   // The cell the ray is in just behind `node`: the one of node's cells the previous entry
@@ -275,14 +254,14 @@ class TileSweeper {
   // near their shared edge), measured up to 1.6e-5 relative on sub-pixel slivers.
   static constexpr float kTieTolerance = 4e-5f;
   static bool near_tie(float a, float b) { return std::fabs(a - b) <= kTieTolerance * std::fabs(a); }
-  // Moves e (further down the list) to just behind `node`.
-  void move_after(std::size_t p, PixelNode* node, PixelNode* e) {
+  // Moves e (further down the list) to just before `first`.
+  void move_before(std::size_t p, PixelNode* first, PixelNode* e) {
     e->prev->next = e->next;
     (e->next ? e->next->prev : tail_[p]) = e->prev;
-    e->next = node->next;
-    e->prev = node;
-    node->next->prev = e;
-    node->next = e;
+    e->prev = first->prev;
+    e->next = first;
+    (first->prev ? first->prev->next : head_[p]) = e;
+    first->prev = e;
   }
 
   static constexpr std::uint32_t kNoTag = ~0u;
