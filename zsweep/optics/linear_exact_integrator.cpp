@@ -6,6 +6,74 @@
 #include <cmath>
 
 namespace zs {
+namespace {
+
+// The thin lanes of a batch in columns. Lanes that are not thin hold zeros (harmless to
+// compute) and are overwritten afterwards.
+struct ThinLanes {
+  static constexpr int N = SegmentBatch::kCapacity;
+  alignas(64) double u0[N], u1[N], len[N], x[N], y[N];
+  alignas(64) double lo_r[N], lo_g[N], lo_b[N], hi_r[N], hi_g[N], hi_b[N];
+};
+
+// One clone per instruction set, picked when the program loads: AVX2 runs four lanes at once
+// where the machine has it. Without FMA contraction (-ffp-contract=off) every clone performs
+// the same IEEE operations, so images do not depend on which one runs.
+__attribute__((target_clones("avx2", "default"))) void integrate_thin_lanes(const ThinLanes& __restrict in, int n,
+                                                                             SegmentBatch& __restrict out) {
+  for (int i = 0; i < n; ++i) {
+    const LinearExactIntegrator::Weights w =
+        LinearExactIntegrator::thin_weights(in.u0[i], in.u1[i], in.len[i], in.x[i], in.y[i]);
+    out.r[i] = LinearExactIntegrator::channel(in.lo_r[i], in.hi_r[i], w);
+    out.g[i] = LinearExactIntegrator::channel(in.lo_g[i], in.hi_g[i], w);
+    out.b[i] = LinearExactIntegrator::channel(in.lo_b[i], in.hi_b[i], w);
+    out.transmittance[i] = w.transmittance;
+  }
+}
+
+}  // namespace
+
+void LinearExactIntegrator::integrate_batch(SegmentBatch& batch) const {
+  ThinLanes lanes;
+  int other[SegmentBatch::kCapacity];
+  int others = 0;
+  for (int i = 0; i < batch.size; ++i) {
+    // integrate_pieces() and piece() up to the choice of series, then the thin case deferred.
+    const double s0 = batch.s0[i], s1 = batch.s1[i], len = batch.length[i];
+    bool thin = false;
+    if (len > 0) {
+      const TfPieces::Piece& pc = pieces_[pieces_.find(s0)];
+      if (s1 >= pc.s_lo && s1 < pc.s_hi && !pc.empty) {
+        const double u0 = pc.u_of(s0), u1 = pc.u_of(s1);
+        const double x = pc.kappa(u0) * len, y = pc.kappa(u1) * len;
+        if (x + y <= 1.0 / 32) {
+          thin = true;
+          lanes.u0[i] = u0;
+          lanes.u1[i] = u1;
+          lanes.len[i] = len;
+          lanes.x[i] = x;
+          lanes.y[i] = y;
+          lanes.lo_r[i] = pc.lo.r;
+          lanes.lo_g[i] = pc.lo.g;
+          lanes.lo_b[i] = pc.lo.b;
+          lanes.hi_r[i] = pc.hi.r;
+          lanes.hi_g[i] = pc.hi.g;
+          lanes.hi_b[i] = pc.hi.b;
+        }
+      }
+    }
+    if (!thin) {
+      other[others++] = i;
+      lanes.u0[i] = lanes.u1[i] = lanes.len[i] = lanes.x[i] = lanes.y[i] = 0;
+      lanes.lo_r[i] = lanes.lo_g[i] = lanes.lo_b[i] = lanes.hi_r[i] = lanes.hi_g[i] = lanes.hi_b[i] = 0;
+    }
+  }
+  integrate_thin_lanes(lanes, batch.size, batch);
+  for (int k = 0; k < others; ++k) {
+    const int i = other[k];
+    batch.set(i, integrate(batch.s0[i], batch.s1[i], batch.length[i]));
+  }
+}
 
 SegmentLight LinearExactIntegrator::deeper_piece(const Optical& a, const Optical& b, double len) {
   const double x = a.kappa * len, y = b.kappa * len;

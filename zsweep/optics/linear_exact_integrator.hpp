@@ -6,6 +6,7 @@
 
 #include "zsweep/optics/linear_piece_weights.hpp"
 #include "zsweep/optics/optical_model.hpp"
+#include "zsweep/optics/segment_batch.hpp"
 #include "zsweep/optics/tf_pieces.hpp"
 #include "zsweep/optics/transfer_function.hpp"
 
@@ -31,6 +32,10 @@ class LinearExactIntegrator {
     });
   }
 
+  // integrate() of every segment of the batch, bit for bit: the one-piece thin segments (the
+  // common case on a fine mesh) one per SIMD lane, the rest one by one.
+  void integrate_batch(SegmentBatch& batch) const;
+
   // The stretch of piece p from u0 (front) to u1 (back), world length len.
   static SegmentLight piece(const TfPieces::Piece& p, double u0, double u1, double len) {
     const double x = p.kappa(u0) * len, y = p.kappa(u1) * len;
@@ -38,9 +43,23 @@ class LinearExactIntegrator {
     // Two series, the shorter for the thin pieces a fine mesh is mostly made of (a predictable
     // branch); both drop only terms below 1e-10 relative.
     if (sum <= 1.0 / 32) [[likely]]
-      return series_light(p, u0, u1, len, x, y, centred_series_tiny(sum, y - x), exp_neg_tiny(0.25 * sum));
+      return series_light(p, thin_weights(u0, u1, len, x, y));
     if (!(sum <= 0.5)) return deeper_piece(p.at(u0), p.at(u1), len);
-    return series_light(p, u0, u1, len, x, y, centred_series_quarter(sum, y - x), exp_neg_small(0.25 * sum));
+    return series_light(p, series_weights(u0, u1, len, x, y, centred_series_quarter(sum, y - x), exp_neg_small(0.25 * sum)));
+  }
+
+  // The weights of piece() where x + y ≤ 1/32: branch-free, so a loop of it vectorises.
+  struct Weights {
+    double low, high, transmittance;  // of the piece's lower and upper knot values
+  };
+  static Weights thin_weights(double u0, double u1, double len, double x, double y) {
+    const double sum = x + y;
+    return series_weights(u0, u1, len, x, y, centred_series_tiny(sum, y - x), exp_neg_tiny(0.25 * sum));
+  }
+  // One channel of the light from the knot values lo, hi; saturates at the largest double.
+  static double channel(double lo, double hi, const Weights& w) {
+    const double v = lo * w.low + hi * w.high;
+    return v < kBig ? v : kBig;
   }
 
  private:
@@ -49,17 +68,15 @@ class LinearExactIntegrator {
   // ≥ 0 (no cancellation, no ∞ − ∞), and the only clamp is minsd against overflow (E·ℓ beyond
   // ~1e307 saturates). Branch-free on purpose: a data-dependent clamp (v > 0 ? v : 0) cost
   // 7 ns a segment in mispredictions.
-  static SegmentLight series_light(const TfPieces::Piece& p, double u0, double u1, double len, double x, double y,
-                                   const CentredSeries& s, double h) {
+  static Weights series_weights(double u0, double u1, double len, double x, double y, const CentredSeries& s,
+                                double h) {
     const double v0 = 1 - u0, v1 = 1 - u1;
     const double hl = 0.5 * h * len;
     const double w0 = hl * (s.a0 + y * s.q), w1 = hl * (s.a0 - x * s.q);
-    const double wl = v0 * w0 + v1 * w1, wh = u0 * w0 + u1 * w1;
-    auto channel = [&](double lo, double hi) {
-      const double v = lo * wl + hi * wh;
-      return v < kBig ? v : kBig;
-    };
-    return {channel(p.lo.r, p.hi.r), channel(p.lo.g, p.hi.g), channel(p.lo.b, p.hi.b), h * h};
+    return {v0 * w0 + v1 * w1, u0 * w0 + u1 * w1, h * h};
+  }
+  static SegmentLight series_light(const TfPieces::Piece& p, const Weights& w) {
+    return {channel(p.lo.r, p.hi.r, w), channel(p.lo.g, p.hi.g, w), channel(p.lo.b, p.hi.b, w), w.transmittance};
   }
 
   static constexpr double kMaxDepth = 1e4;

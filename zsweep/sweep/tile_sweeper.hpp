@@ -12,6 +12,7 @@
 #include "zsweep/image/image.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
 #include "zsweep/optics/optical_model.hpp"
+#include "zsweep/optics/segment_batch.hpp"
 #include "zsweep/raster/camera.hpp"
 #include "zsweep/raster/face_raster.hpp"
 #include "zsweep/sweep/pixel_node.hpp"
@@ -103,6 +104,7 @@ class TileSweeper {
       else queued_[p] = 0;
     }
     touched_.resize(keep);
+    flush_segments();  // before any insert reads a pixel's transmittance
   }
 
   // Composites everything left and writes the rectangle's pixels into `image`.
@@ -186,13 +188,8 @@ class TileSweeper {
       if (node->tag & kBoundaryExit) --inside_[p];
       if (inside_[p] > 0 && light[3] > opaque_below_) {
         const double len = std::max(0.0, double(back->depth) - double(node->depth)) * length_scale;
-        const SegmentLight s = integrator_.integrate(node->scalar, back->scalar, len);
-        const float t = light[3];
-        light[0] += t * static_cast<float>(s.r);
-        light[1] += t * static_cast<float>(s.g);
-        light[2] += t * static_cast<float>(s.b);
-        light[3] = t * static_cast<float>(s.transmittance);
-        ++counts_.segments_integrated;
+        segments_.push(static_cast<std::uint32_t>(p), node->scalar, back->scalar, len);
+        if (segments_.full()) flush_segments();
       }
       ++counts_.entries_composited;
       last_tag_[p] = node->tag;
@@ -202,6 +199,24 @@ class TileSweeper {
     }
     node->prev = nullptr;
     head_[p] = node;
+  }
+
+  // Integrates the queued segments and composites each onto its pixel, in queue order (each
+  // ray's own segments are queued front to back). A pixel that turned opaque since its
+  // segment was queued takes nothing more, as if the segment had not been queued.
+  void flush_segments() {
+    integrate_batch(integrator_, segments_);
+    for (int i = 0; i < segments_.size; ++i) {
+      float* light = &light_[std::size_t(segments_.ray[i]) * 4];
+      const float t = light[3];
+      if (!(t > opaque_below_)) continue;
+      light[0] += t * static_cast<float>(segments_.r[i]);
+      light[1] += t * static_cast<float>(segments_.g[i]);
+      light[2] += t * static_cast<float>(segments_.b[i]);
+      light[3] = t * static_cast<float>(segments_.transmittance[i]);
+      ++counts_.segments_integrated;
+    }
+    segments_.size = 0;
   }
 
   // Near-tied entries (coincident faces of different cells: a zero-volume cell, a seam, a
@@ -281,6 +296,7 @@ class TileSweeper {
   std::vector<std::uint32_t> length_;
   std::vector<std::uint8_t> queued_;
   std::vector<std::uint32_t> touched_;  // pixels holding ≥ 2 entries, in first-touch order
+  SegmentBatch segments_;                // final segments not yet integrated
   SweepCounts counts_;
 #ifdef ZS_COUNT_INVARIANTS
   float front_ = 0;  // depth of the last compositing pass: no entry may land before it

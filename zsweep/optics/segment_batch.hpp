@@ -1,0 +1,50 @@
+// SegmentBatch: the segments of many rays integrated together. A compositing pass queues every
+// final segment here and integrates them in blocks, so an integrator can run one segment per
+// SIMD lane instead of one latency-bound chain at a time; accumulation along each ray stays in
+// order and sequential.
+#pragma once
+
+#include <cstdint>
+
+#include "zsweep/optics/optical_model.hpp"
+
+namespace zs {
+
+struct SegmentBatch {
+  static constexpr int kCapacity = 128;  // 12 arrays × 1 KiB: stays in L1 with the lists
+  int size = 0;
+  // In: the ray (pixel) each segment belongs to, its scalars (front, back) and world length.
+  alignas(64) std::uint32_t ray[kCapacity];
+  alignas(64) double s0[kCapacity], s1[kCapacity], length[kCapacity];
+  // Out: SegmentLight in columns.
+  alignas(64) double r[kCapacity], g[kCapacity], b[kCapacity], transmittance[kCapacity];
+
+  bool full() const { return size == kCapacity; }
+  void push(std::uint32_t pixel, double front, double back, double len) {
+    ray[size] = pixel;
+    s0[size] = front;
+    s1[size] = back;
+    length[size] = len;
+    ++size;
+  }
+  void set(int i, const SegmentLight& s) {
+    r[i] = s.r;
+    g[i] = s.g;
+    b[i] = s.b;
+    transmittance[i] = s.transmittance;
+  }
+};
+
+// An integrator with its own integrate_batch (one that vectorises) uses it; any other is
+// called segment by segment. Either way every segment gets exactly integrate()'s value.
+template <class Integrator>
+void integrate_batch(const Integrator& integrator, SegmentBatch& batch) {
+  if constexpr (requires { integrator.integrate_batch(batch); }) {
+    integrator.integrate_batch(batch);
+  } else {
+    for (int i = 0; i < batch.size; ++i)
+      batch.set(i, integrator.integrate(batch.s0[i], batch.s1[i], batch.length[i]));
+  }
+}
+
+}  // namespace zs
