@@ -8,67 +8,102 @@
 namespace zs {
 namespace {
 
-// The thin lanes of a batch in columns. Lanes that are not thin hold zeros (harmless to
-// compute) and are overwritten afterwards.
-struct ThinLanes {
-  static constexpr int N = SegmentBatch::kCapacity;
-  alignas(64) double u0[N], u1[N], len[N], x[N], y[N];
-  alignas(64) double lo_r[N], lo_g[N], lo_b[N], hi_r[N], hi_g[N], hi_b[N];
+constexpr int kLanes = SegmentBatch::kCapacity;
+
+// The one-piece segments of a batch that one series covers, in columns, compacted; `slot` is
+// each lane's place in the batch. Results are written back in columns too.
+struct SeriesLanes {
+  int size = 0;
+  alignas(64) int slot[kLanes];
+  alignas(64) double u0[kLanes], u1[kLanes], len[kLanes], x[kLanes], y[kLanes];
+  alignas(64) double lo_r[kLanes], lo_g[kLanes], lo_b[kLanes], hi_r[kLanes], hi_g[kLanes], hi_b[kLanes];
+  alignas(64) double r[kLanes], g[kLanes], b[kLanes], t[kLanes];
+
+  void push(int i, const TfPieces::Piece& pc, double u0v, double u1v, double lenv, double xv, double yv) {
+    const int k = size++;
+    slot[k] = i;
+    u0[k] = u0v;
+    u1[k] = u1v;
+    len[k] = lenv;
+    x[k] = xv;
+    y[k] = yv;
+    lo_r[k] = pc.lo.r;
+    lo_g[k] = pc.lo.g;
+    lo_b[k] = pc.lo.b;
+    hi_r[k] = pc.hi.r;
+    hi_g[k] = pc.hi.g;
+    hi_b[k] = pc.hi.b;
+  }
+  void scatter(SegmentBatch& batch) const {
+    for (int k = 0; k < size; ++k) batch.set(slot[k], {r[k], g[k], b[k], t[k]});
+  }
 };
+
+template <class Series>
+inline void integrate_lanes(SeriesLanes& __restrict l, Series series) {
+  for (int k = 0; k < l.size; ++k) {
+    const LinearExactIntegrator::Weights w = series(l.u0[k], l.u1[k], l.len[k], l.x[k], l.y[k]);
+    l.r[k] = LinearExactIntegrator::channel(l.lo_r[k], l.hi_r[k], w);
+    l.g[k] = LinearExactIntegrator::channel(l.lo_g[k], l.hi_g[k], w);
+    l.b[k] = LinearExactIntegrator::channel(l.lo_b[k], l.hi_b[k], w);
+    l.t[k] = w.transmittance;
+  }
+}
 
 // One clone per instruction set, picked when the program loads: AVX2 runs four lanes at once
 // where the machine has it. Without FMA contraction (-ffp-contract=off) every clone performs
 // the same IEEE operations, so images do not depend on which one runs.
-__attribute__((target_clones("avx2", "default"))) void integrate_thin_lanes(const ThinLanes& __restrict in, int n,
-                                                                             SegmentBatch& __restrict out) {
-  for (int i = 0; i < n; ++i) {
-    const LinearExactIntegrator::Weights w =
-        LinearExactIntegrator::thin_weights(in.u0[i], in.u1[i], in.len[i], in.x[i], in.y[i]);
-    out.r[i] = LinearExactIntegrator::channel(in.lo_r[i], in.hi_r[i], w);
-    out.g[i] = LinearExactIntegrator::channel(in.lo_g[i], in.hi_g[i], w);
-    out.b[i] = LinearExactIntegrator::channel(in.lo_b[i], in.hi_b[i], w);
-    out.transmittance[i] = w.transmittance;
-  }
+__attribute__((target_clones("avx2", "default"))) void integrate_thin_lanes(SeriesLanes& l) {
+  integrate_lanes(l, LinearExactIntegrator::thin_weights);
+}
+__attribute__((target_clones("avx2", "default"))) void integrate_quarter_lanes(SeriesLanes& l) {
+  integrate_lanes(l, LinearExactIntegrator::quarter_weights);
 }
 
 }  // namespace
 
 void LinearExactIntegrator::integrate_batch(SegmentBatch& batch) const {
-  ThinLanes lanes;
-  int other[SegmentBatch::kCapacity];
+  SeriesLanes thin, quarter;
+  int other[kLanes];
   int others = 0;
+  // The previous segment's back end: a ray's next segment usually starts there, in the same
+  // piece, and then needs no lookup (find(s) is that piece whenever s_lo <= s < s_hi).
+  const TfPieces::Piece* back_piece = nullptr;
+  double back_s = 0, back_u = 0, back_kappa = 0;
   for (int i = 0; i < batch.size; ++i) {
-    // integrate_pieces() and piece() up to the choice of series, then the thin case deferred.
+    // integrate_pieces() and piece() up to the choice of series; the series are deferred.
     const double s0 = batch.s0[i], s1 = batch.s1[i], len = batch.length[i];
-    bool thin = false;
-    if (len > 0) {
-      const TfPieces::Piece& pc = pieces_[pieces_.find(s0)];
-      if (s1 >= pc.s_lo && s1 < pc.s_hi && !pc.empty) {
-        const double u0 = pc.u_of(s0), u1 = pc.u_of(s1);
-        const double x = pc.kappa(u0) * len, y = pc.kappa(u1) * len;
-        if (x + y <= 1.0 / 32) {
-          thin = true;
-          lanes.u0[i] = u0;
-          lanes.u1[i] = u1;
-          lanes.len[i] = len;
-          lanes.x[i] = x;
-          lanes.y[i] = y;
-          lanes.lo_r[i] = pc.lo.r;
-          lanes.lo_g[i] = pc.lo.g;
-          lanes.lo_b[i] = pc.lo.b;
-          lanes.hi_r[i] = pc.hi.r;
-          lanes.hi_g[i] = pc.hi.g;
-          lanes.hi_b[i] = pc.hi.b;
-        }
+    const TfPieces::Piece* pc = back_piece;
+    double u0 = back_u, k0 = back_kappa;
+    if (!(pc && s0 == back_s)) {
+      pc = &pieces_[pieces_.find(s0)];
+      u0 = pc->u_of(s0);
+      k0 = pc->kappa(u0);
+    }
+    back_piece = nullptr;
+    if (len > 0 && s1 >= pc->s_lo && s1 < pc->s_hi && !pc->empty) {
+      const double u1 = pc->u_of(s1), k1 = pc->kappa(u1);
+      back_piece = pc;
+      back_s = s1;
+      back_u = u1;
+      back_kappa = k1;
+      const double x = k0 * len, y = k1 * len;
+      const double sum = x + y;
+      if (sum <= kThin) {
+        thin.push(i, *pc, u0, u1, len, x, y);
+        continue;
+      }
+      if (sum <= kQuarter) {
+        quarter.push(i, *pc, u0, u1, len, x, y);
+        continue;
       }
     }
-    if (!thin) {
-      other[others++] = i;
-      lanes.u0[i] = lanes.u1[i] = lanes.len[i] = lanes.x[i] = lanes.y[i] = 0;
-      lanes.lo_r[i] = lanes.lo_g[i] = lanes.lo_b[i] = lanes.hi_r[i] = lanes.hi_g[i] = lanes.hi_b[i] = 0;
-    }
+    other[others++] = i;
   }
-  integrate_thin_lanes(lanes, batch.size, batch);
+  integrate_thin_lanes(thin);
+  integrate_quarter_lanes(quarter);
+  thin.scatter(batch);
+  quarter.scatter(batch);
   for (int k = 0; k < others; ++k) {
     const int i = other[k];
     batch.set(i, integrate(batch.s0[i], batch.s1[i], batch.length[i]));

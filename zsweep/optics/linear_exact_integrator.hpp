@@ -42,19 +42,25 @@ class LinearExactIntegrator {
     const double sum = x + y;
     // Two series, the shorter for the thin pieces a fine mesh is mostly made of (a predictable
     // branch); both drop only terms below 1e-10 relative.
-    if (sum <= 1.0 / 32) [[likely]]
+    if (sum <= kThin) [[likely]]
       return series_light(p, thin_weights(u0, u1, len, x, y));
-    if (!(sum <= 0.5)) return deeper_piece(p.at(u0), p.at(u1), len);
-    return series_light(p, series_weights(u0, u1, len, x, y, centred_series_quarter(sum, y - x), exp_neg_small(0.25 * sum)));
+    if (!(sum <= kQuarter)) return deeper_piece(p.at(u0), p.at(u1), len);
+    return series_light(p, quarter_weights(u0, u1, len, x, y));
   }
 
-  // The weights of piece() where x + y ≤ 1/32: branch-free, so a loop of it vectorises.
+  // The weights of piece() by either series (x + y ≤ kThin, x + y ≤ kQuarter): branch-free, so
+  // a loop of either vectorises.
   struct Weights {
     double low, high, transmittance;  // of the piece's lower and upper knot values
   };
+  static constexpr double kThin = 1.0 / 32, kQuarter = 0.5;
   static Weights thin_weights(double u0, double u1, double len, double x, double y) {
     const double sum = x + y;
     return series_weights(u0, u1, len, x, y, centred_series_tiny(sum, y - x), exp_neg_tiny(0.25 * sum));
+  }
+  static Weights quarter_weights(double u0, double u1, double len, double x, double y) {
+    const double sum = x + y;
+    return series_weights(u0, u1, len, x, y, centred_series_quarter(sum, y - x), exp_neg_small(0.25 * sum));
   }
   // One channel of the light from the knot values lo, hi; saturates at the largest double.
   static double channel(double lo, double hi, const Weights& w) {

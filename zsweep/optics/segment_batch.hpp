@@ -11,7 +11,7 @@
 namespace zs {
 
 struct SegmentBatch {
-  static constexpr int kCapacity = 128;  // 12 arrays × 1 KiB: stays in L1 with the lists
+  static constexpr int kCapacity = 64;  // with the integrator's own columns, well inside L1
   int size = 0;
   // In: the ray (pixel) each segment belongs to, its scalars (front, back) and world length.
   alignas(64) std::uint32_t ray[kCapacity];

@@ -14,13 +14,17 @@
 
 namespace zs {
 
-// Live-node bookkeeping shared by every policy (peak pixel-list memory is reported from it).
+// Live-node bookkeeping for debug builds, which assert that every node is freed by the end of
+// the frame. (Peak pixel-list memory is reported by the sweep, which knows it per pass.)
 struct NodeCount {
-  std::size_t live = 0, peak = 0;
-  void on_allocate() {
-    if (++live > peak) peak = live;
-  }
+#ifdef ZS_COUNT_INVARIANTS
+  std::size_t live = 0;
+  void on_allocate() { ++live; }
   void on_release() { --live; }
+#else
+  void on_allocate() {}
+  void on_release() {}
+#endif
 };
 
 // Global operator new/delete per node.

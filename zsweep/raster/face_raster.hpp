@@ -127,12 +127,6 @@ template <bool Orthographic>
 struct FaceRow {
   float x_origin, q_row, p_row, qa, qx, pa, px;
 
-  FaceRow(const FaceSetup& f, int y)
-      : x_origin(float(plane_origin(f.X[0])) * (1.0f / kSubpixel)), qa(f.qa), qx(f.qx), pa(f.pa), px(f.px) {
-    const float dy = (float(y) + 0.5f) - float(plane_origin(f.Y[0])) * (1.0f / kSubpixel);
-    q_row = f.qy * dy;
-    p_row = f.py * dy;
-  }
   FaceSample at(int x) const {
     const float dx = (float(x) + 0.5f) - x_origin;
     const float q = (qa + qx * dx) + q_row;
@@ -143,9 +137,24 @@ struct FaceRow {
   }
 };
 
+// The planes of one face, with their reference point in pixels: formed once per face.
+template <bool Orthographic>
+struct FacePlanes {
+  float x_origin, y_origin, qa, qx, qy, pa, px, py;
+
+  explicit FacePlanes(const FaceSetup& f)
+      : x_origin(float(plane_origin(f.X[0])) * (1.0f / kSubpixel)),
+        y_origin(float(plane_origin(f.Y[0])) * (1.0f / kSubpixel)),
+        qa(f.qa), qx(f.qx), qy(f.qy), pa(f.pa), px(f.px), py(f.py) {}
+  FaceRow<Orthographic> row(int y) const {
+    const float dy = (float(y) + 0.5f) - y_origin;
+    return {x_origin, qy * dy, py * dy, qa, qx, pa, px};
+  }
+};
+
 template <bool Orthographic>
 inline FaceSample sample_face(const FaceSetup& f, int x, int y) {
-  return FaceRow<Orthographic>(f, y).at(x);
+  return FacePlanes<Orthographic>(f).row(y).at(x);
 }
 
 }  // namespace zs

@@ -231,7 +231,7 @@ struct FrameSweep {
     s.threads = static_cast<int>(workers.size());
     for (auto& w : workers) {
       s.worker_busy_s.push_back(w->busy_s);
-      s.peak_live_nodes += w->nodes.count.peak;
+      s.peak_live_nodes += w->sweeper.peak_live_entries();
       for (TileRecord& r : w->records) {
         SweepCounts& c = s.counts;
         c.faces_projected += r.counts.faces_projected;

@@ -58,7 +58,6 @@ class TileSweeper {
     inside_.assign(n, 0);
     last_tag_.assign(n, kNoTag);
     length_.assign(n, 0);
-    queued_.assign(n, 0);
     touched_.clear();
     counts_ = {};
 #ifdef ZS_COUNT_INVARIANTS
@@ -72,11 +71,13 @@ class TileSweeper {
   void project(const FaceSetup& face, float near) {
     ++counts_.faces_projected;
     const std::uint32_t tag = face.tag;
+    const FacePlanes<Orthographic> planes(face);
     rasterize_face_spans(
         face, rect_,
         [&](int y, int x0, int x1) {
-          const FaceRow<Orthographic> row(face, y);
+          const FaceRow<Orthographic> row = planes.row(y);
           std::size_t p = static_cast<std::size_t>(y - rect_.y0) * rect_.width() + (x0 - rect_.x0);
+          counts_.entries_inserted += static_cast<std::uint64_t>(x1 - x0);  // less any terminated
           for (int x = x0; x < x1; ++x, ++p) {
             FaceSample fs = row.at(x);
             if (!(fs.depth >= near)) [[unlikely]] {
@@ -96,16 +97,26 @@ class TileSweeper {
 #ifdef ZS_COUNT_INVARIANTS
     front_ = depth;
 #endif
+    // Lists only grow between passes, so every peak is reached just before one.
+    peak_live_ = std::max(peak_live_, counts_.entries_inserted - counts_.entries_composited);
+    // Entries nearer than this are final and so is any near-tied cluster among them: no face
+    // still unprojected can land within a tie of them.
+    const float final_below = std::isinf(depth) ? depth : depth - kTieTolerance * std::fabs(depth);
+    std::uint32_t peak = counts_.peak_list_length;
     std::size_t keep = 0;
     for (std::size_t i = 0; i < touched_.size(); ++i) {
       const std::uint32_t p = touched_[i];
-      composite_pixel(p, depth);
+      peak = std::max(peak, length_[p]);
+      composite_pixel(p, final_below);
       if (length_[p] >= 2) touched_[keep++] = p;
-      else queued_[p] = 0;
     }
+    counts_.peak_list_length = peak;
     touched_.resize(keep);
     flush_segments();  // before any insert reads a pixel's transmittance
   }
+
+  // The most entries alive at once in any tile this sweeper swept.
+  std::uint64_t peak_live_entries() const { return peak_live_; }
 
   // Composites everything left and writes the rectangle's pixels into `image`.
   void finish(Image& image) {
@@ -115,6 +126,7 @@ class TileSweeper {
       for (int x = rect_.x0; x < rect_.x1; ++x) {
         const std::size_t p = static_cast<std::size_t>(y - rect_.y0) * w + (x - rect_.x0);
         if (PixelNode* last = head_[p]) {  // the final exit: nothing behind it
+          counts_.peak_list_length = std::max(counts_.peak_list_length, 1u);  // never queued if alone
           ++counts_.entries_composited;
           nodes_.release(last);
           head_[p] = tail_[p] = nullptr;
@@ -136,6 +148,7 @@ class TileSweeper {
     // Everything behind a terminated pixel's composited part would be discarded anyway.
     if (light_[p * 4 + 3] <= opaque_below_) [[unlikely]] {
       ++counts_.entries_terminated;
+      --counts_.entries_inserted;
       return;
     }
 #ifdef ZS_COUNT_INVARIANTS
@@ -151,52 +164,52 @@ class TileSweeper {
     n->next = after ? after->next : head_[p];
     (after ? after->next : head_[p]) = n;
     (n->next ? n->next->prev : tail_[p]) = n;
-    ++counts_.entries_inserted;
-    if (++length_[p] > counts_.peak_list_length) counts_.peak_list_length = length_[p];
-    // A pixel holding ≥ 2 entries is always queued (compositing dequeues it only below 2),
-    // so only the step to 2 can need it.
-    if (length_[p] == 2 && !queued_[p]) {
-      queued_[p] = 1;
-      touched_.push_back(static_cast<std::uint32_t>(p));
-    }
+    // A pixel is queued from its second entry on; compositing dequeues it below two, so the
+    // step to two is the only one that can find it unqueued.
+    if (++length_[p] == 2) touched_.push_back(static_cast<std::uint32_t>(p));
   }
 
-  void composite_pixel(std::size_t p, float depth) {
+  void composite_pixel(std::size_t p, float final_below) {
     PixelNode* node = head_[p];
     if (!node) return;
-    // Entries nearer than this are final and so is any near-tied cluster among them: no face
-    // still unprojected can land within a tie of them.
-    const float final_below = std::isinf(depth) ? depth : depth - kTieTolerance * std::fabs(depth);
     if (last_tag_[p] == kNoTag && node->next && near_tie(node->depth, node->next->depth)) [[unlikely]] {
       node = next_in_cell(p, nullptr, final_below);
       if (!node) return;
     }
-    float* light = &light_[p * 4];
+    const float* light = &light_[p * 4];
     double length_scale = 1.0;
     if constexpr (!Orthographic) {
       const int x = rect_.x0 + static_cast<int>(p % rect_.width());
       const int y = rect_.y0 + static_cast<int>(p / rect_.width());
       length_scale = camera_.length_per_depth(x + 0.5, y + 0.5);
     }
+    // The pixel's state in registers for the walk; next_in_cell reads it from the arrays.
+    int inside = inside_[p];
+    std::uint32_t last_tag = last_tag_[p], composited = 0;
     while (PixelNode* back = node->next) {
       if (!(back->depth < final_below)) break;
       if (back->next && near_tie(back->depth, back->next->depth)) [[unlikely]] {
+        inside_[p] = static_cast<std::int16_t>(inside);
+        last_tag_[p] = last_tag;
         back = next_in_cell(p, node, final_below);
         if (!back) break;
       }
-      if (node->tag & kBoundaryEnter) ++inside_[p];
-      if (node->tag & kBoundaryExit) --inside_[p];
-      if (inside_[p] > 0 && light[3] > opaque_below_) {
+      const std::uint32_t tag = node->tag;
+      inside += int((tag & kBoundaryEnter) != 0) - int((tag & kBoundaryExit) != 0);
+      if (inside > 0 && light[3] > opaque_below_) {
         const double len = std::max(0.0, double(back->depth) - double(node->depth)) * length_scale;
         segments_.push(static_cast<std::uint32_t>(p), node->scalar, back->scalar, len);
         if (segments_.full()) flush_segments();
       }
-      ++counts_.entries_composited;
-      last_tag_[p] = node->tag;
+      last_tag = tag;
       nodes_.release(node);
-      --length_[p];
+      ++composited;
       node = back;
     }
+    inside_[p] = static_cast<std::int16_t>(inside);
+    last_tag_[p] = last_tag;
+    length_[p] -= composited;
+    counts_.entries_composited += composited;
     node->prev = nullptr;
     head_[p] = node;
   }
@@ -294,10 +307,10 @@ class TileSweeper {
   std::vector<std::int16_t> inside_;  // boundary crossings so far: > 0 means inside the mesh
   std::vector<std::uint32_t> last_tag_;  // tag of the last composited entry (kNoTag: none)
   std::vector<std::uint32_t> length_;
-  std::vector<std::uint8_t> queued_;
   std::vector<std::uint32_t> touched_;  // pixels holding ≥ 2 entries, in first-touch order
   SegmentBatch segments_;                // final segments not yet integrated
   SweepCounts counts_;
+  std::uint64_t peak_live_ = 0;
 #ifdef ZS_COUNT_INVARIANTS
   float front_ = 0;  // depth of the last compositing pass: no entry may land before it
 #endif
