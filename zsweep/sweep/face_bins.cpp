@@ -8,12 +8,14 @@ namespace zs {
 namespace {
 
 // Tiles as cells of the grid formed by all their edges, so any partition of the screen (the
-// uniform one or the adaptive kd splits) is located by two binary searches.
+// uniform one or the adaptive kd splits) is located by a table lookup per coordinate.
 struct TileLocator {
-  std::vector<int> xs, ys;
+  std::vector<int> x_cell, y_cell;  // pixel coordinate (0 … size) → grid column / row
+  int columns = 0;
   std::vector<std::uint32_t> cell_tile;
 
-  TileLocator(const std::vector<PixelRect>& tiles) {
+  TileLocator(const std::vector<PixelRect>& tiles, int width, int height) {
+    std::vector<int> xs, ys;
     for (const PixelRect& t : tiles) {
       xs.push_back(t.x0); xs.push_back(t.x1);
       ys.push_back(t.y0); ys.push_back(t.y1);
@@ -22,30 +24,37 @@ struct TileLocator {
       std::sort(v->begin(), v->end());
       v->erase(std::unique(v->begin(), v->end()), v->end());
     }
-    cell_tile.assign((xs.size() - 1) * (ys.size() - 1), 0);
+    x_cell = cells(xs, width);
+    y_cell = cells(ys, height);
+    columns = static_cast<int>(xs.size()) - 1;
+    cell_tile.assign(std::size_t(columns) * (ys.size() - 1), 0);
     for (std::uint32_t t = 0; t < tiles.size(); ++t) {
       const PixelRect& r = tiles[t];
-      for (int j = cell(ys, r.y0); j < cell(ys, r.y1); ++j)
-        for (int i = cell(xs, r.x0); i < cell(xs, r.x1); ++i) cell_tile[j * (xs.size() - 1) + i] = t;
+      for (int j = y_cell[r.y0]; j < y_cell[r.y1]; ++j)
+        for (int i = x_cell[r.x0]; i < x_cell[r.x1]; ++i) cell_tile[std::size_t(j) * columns + i] = t;
     }
   }
-  static int cell(const std::vector<int>& cuts, int v) {
-    return static_cast<int>(std::upper_bound(cuts.begin(), cuts.end(), v) - cuts.begin()) - 1;
+  // For each v in [0, size]: the last cut ≤ v.
+  static std::vector<int> cells(const std::vector<int>& cuts, int size) {
+    std::vector<int> cell(std::size_t(size) + 1);
+    for (int v = 0; v <= size; ++v)
+      cell[v] = static_cast<int>(std::upper_bound(cuts.begin(), cuts.end(), v) - cuts.begin()) - 1;
+    return cell;
   }
   // Calls emit(tile) for each cell the pixel range [x0,x1)×[y0,y1) meets (tiles may repeat).
   template <class Emit>
   void for_each_cell(const PixelRect& r, Emit&& emit) const {
-    const int i0 = cell(xs, r.x0), i1 = cell(xs, r.x1 - 1);
-    const int j0 = cell(ys, r.y0), j1 = cell(ys, r.y1 - 1);
+    const int i0 = x_cell[r.x0], i1 = x_cell[r.x1 - 1];
+    const int j0 = y_cell[r.y0], j1 = y_cell[r.y1 - 1];
     for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) emit(cell_tile[j * (xs.size() - 1) + i]);
+      for (int i = i0; i <= i1; ++i) emit(cell_tile[std::size_t(j) * columns + i]);
   }
 };
 
 }  // namespace
 
 Csr bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height) {
-  const TileLocator loc(tiles);
+  const TileLocator loc(tiles, width, height);
   const PixelRect screen{0, 0, width, height};
   const std::size_t nf = view.faces.size(), nt = tiles.size();
   // A parallel counting sort over fixed chunks of faces: chunk c writes its faces of tile t
