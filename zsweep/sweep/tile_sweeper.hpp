@@ -159,11 +159,18 @@ class TileSweeper {
     n->scalar = fs.scalar;
     n->tag = tag;
     PixelNode* after = tail_[p];
-    while (after && entry_before(fs.depth, tag, after->depth, after->tag)) after = after->prev;
-    n->prev = after;
-    n->next = after ? after->next : head_[p];
-    (after ? after->next : head_[p]) = n;
-    (n->next ? n->next->prev : tail_[p]) = n;
+    if (after && !entry_before(fs.depth, tag, after->depth, after->tag)) [[likely]] {  // appended
+      n->prev = after;
+      n->next = nullptr;
+      after->next = n;
+      tail_[p] = n;
+    } else {
+      while (after && entry_before(fs.depth, tag, after->depth, after->tag)) after = after->prev;
+      n->prev = after;
+      n->next = after ? after->next : head_[p];
+      (after ? after->next : head_[p]) = n;
+      (n->next ? n->next->prev : tail_[p]) = n;
+    }
     // A pixel is queued from its second entry on; compositing dequeues it below two, so the
     // step to two is the only one that can find it unqueued.
     if (++length_[p] == 2) touched_.push_back(static_cast<std::uint32_t>(p));
