@@ -38,6 +38,9 @@ std::uint64_t depth_key(float depth, std::uint32_t id) {
   return (std::uint64_t(std::bit_cast<std::uint32_t>(std::max(0.0f, depth))) << 32) | id;
 }
 
+float key_depth(std::uint64_t key) { return std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32)); }
+constexpr std::size_t kFaceLookahead = 8;
+
 // Everything one worker owns during a frame.
 template <bool Ortho, class Nodes, class Integrator>
 struct Worker {
@@ -147,15 +150,26 @@ struct FrameSweep {
       me.sweeper.begin(tiles[t]);
       float target = -std::numeric_limits<float>::infinity();
       std::uint64_t vertices = 0, step = 0;
-      for (std::uint64_t key : me.keys) {
+      const std::size_t n_keys = me.keys.size();
+      for (std::size_t k = 0; k < n_keys; ++k) {
+        // A tile's faces in depth order are scattered through the frame's arrays (hundreds of
+        // MB on SPX3): fetch the set-up of a face a few steps ahead.
+        if (k + kFaceLookahead < n_keys) {
+          const auto ahead = static_cast<std::uint32_t>(me.keys[k + kFaceLookahead]);
+          __builtin_prefetch(&view.faces[ahead]);
+          __builtin_prefetch(&view.face_target[ahead]);
+          __builtin_prefetch(&topo.faces[ahead]);
+        }
+        const std::uint64_t key = me.keys[k];
         const auto f = static_cast<std::uint32_t>(key);
-        maybe_composite(me.sweeper, view.face_near[f], target, step++, rec.composite_s, view.face_target[f]);
+        const float near = key_depth(key);  // = view.face_near[f], which is never negative
+        maybe_composite(me.sweeper, near, target, step++, rec.composite_s, view.face_target[f]);
         for (VertexId v : topo.faces[f])
           if (me.vertex_stamp[v] != t) {
             me.vertex_stamp[v] = static_cast<std::uint32_t>(t);
             ++vertices;
           }
-        me.sweeper.project(view.faces[f], view.face_near[f]);
+        me.sweeper.project(view.faces[f], near);
       }
       const auto tc = Clock::now();
       me.sweeper.finish(frame.image);
