@@ -52,11 +52,18 @@ inline void integrate_lanes(SeriesLanes& __restrict l, Series series) {
 
 // One clone per instruction set, picked when the program loads: AVX2 runs four lanes at once
 // where the machine has it. Without FMA contraction (-ffp-contract=off) every clone performs
-// the same IEEE operations, so images do not depend on which one runs.
-__attribute__((target_clones("avx2", "default"))) void integrate_thin_lanes(SeriesLanes& l) {
+// the same IEEE operations, so images do not depend on which one runs. Not under
+// ThreadSanitizer: the clones' resolver runs during relocation, before the TSan runtime is
+// up, and its instrumented entry crashes the program at load.
+#if defined(__SANITIZE_THREAD__)
+#define ZS_SIMD_CLONES
+#else
+#define ZS_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+ZS_SIMD_CLONES void integrate_thin_lanes(SeriesLanes& l) {
   integrate_lanes(l, LinearExactIntegrator::thin_weights);
 }
-__attribute__((target_clones("avx2", "default"))) void integrate_quarter_lanes(SeriesLanes& l) {
+ZS_SIMD_CLONES void integrate_quarter_lanes(SeriesLanes& l) {
   integrate_lanes(l, LinearExactIntegrator::quarter_weights);
 }
 
