@@ -1,18 +1,12 @@
 // The clock backend: per-thread CPU time and wall time, which every machine can count. It keeps
 // the region plumbing testable and measurable where no PMU exists; it is not a cache counter.
 #include <chrono>
-#include <ctime>
 
 #include "counters/event_backend.hpp"
+#include "zsweep/core/thread_cpu_clock.hpp"
 
 namespace zs::detail {
 namespace {
-
-std::uint64_t thread_cpu_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return std::uint64_t(ts.tv_sec) * 1000000000u + std::uint64_t(ts.tv_nsec);
-}
 
 std::uint64_t wall_ns() {
   return static_cast<std::uint64_t>(

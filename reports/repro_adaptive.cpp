@@ -49,13 +49,11 @@ json case_json(const ReproContext& ctx, const DatasetRole& r, int size, const st
   json tilings = json::array(), best = json::array(), adaptive = json::array(), losses = json::array();
   std::vector<std::vector<double>> imbalance(traces.size()), makespan(traces.size());
   for (std::size_t t = 0; t < traces.size(); ++t) {
+    double worst_spread = 0;
     for (int p : processors) {
       const SimResult s = simulate_schedule(SchedulerKind::Dynamic, traces[t].cost, p, ctx.sim);
       imbalance[t].push_back(s.imbalance);
       makespan[t].push_back(s.makespan_s);
-    }
-    double worst_spread = 0;
-    for (int p : processors) {
       double lo = 1, hi = 0;
       for (const std::vector<double>& rep : traces[t].each) {
         const double i = simulate_schedule(SchedulerKind::Dynamic, rep, p, ctx.sim).imbalance;
@@ -150,19 +148,16 @@ ReproArtefact run_adaptive(ReproContext& ctx) {
     for (int size : plan.adaptive_sizes) {
       const Camera cam = repro_camera(d, single_view_spec(size));
       std::vector<TilingTrace> traces(tilings.size());
-      std::vector<std::vector<Frame>> frames(tilings.size());
       // Repeat-major, so the machine's noise spreads over every tiling alike.
       for (int rep = 0; rep < plan.repeats; ++rep)
         for (std::size_t t = 0; t < tilings.size(); ++t) {
           ctx.progress.step(r.label + " " + size_text(size) + " " + tilings[t] + " 1-thread trace");
-          Frame f = render_frame(d.scene, d.topo, cam, repro_options(tilings[t], SchedulerKind::Dynamic, 1));
-          f.image = Image{};
-          frames[t].push_back(std::move(f));
+          const Frame f = render_frame(d.scene, d.topo, cam, repro_options(tilings[t], SchedulerKind::Dynamic, 1));
+          traces[t].each.push_back(tile_cpu_costs(f));
         }
       for (std::size_t t = 0; t < tilings.size(); ++t) {
         traces[t].tiling = tilings[t];
-        traces[t].tiles = frames[t].front().tiles.size();
-        for (const Frame& f : frames[t]) traces[t].each.push_back(tile_cpu_costs(f));
+        traces[t].tiles = traces[t].each.front().size();
         traces[t].cost = least_costs(traces[t].each);
       }
       json c = case_json(ctx, r, size, traces, plan.adaptive_processors, plan.adaptive_tolerance);

@@ -152,9 +152,4 @@ struct FacePlanes {
   }
 };
 
-template <bool Orthographic>
-inline FaceSample sample_face(const FaceSetup& f, int x, int y) {
-  return FacePlanes<Orthographic>(f).row(y).at(x);
-}
-
 }  // namespace zs

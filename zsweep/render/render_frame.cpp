@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -13,6 +12,7 @@
 
 #include <tbb/parallel_sort.h>
 
+#include "zsweep/core/thread_cpu_clock.hpp"
 #include "zsweep/optics/optics_spec.hpp"
 #include "zsweep/policy/adaptive_tiling.hpp"
 #include "zsweep/raster/view_setup.hpp"
@@ -25,13 +25,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-// On a shared machine a tile's wall time includes time the worker was descheduled; its thread
-// CPU time does not, which is what the schedule simulator should be fed.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
+// A tile's thread CPU time, unlike its wall time, is what the schedule simulator should be fed.
+double thread_cpu_seconds() { return 1e-9 * double(thread_cpu_ns()); }
 
 // Sort key: non-negative float depths order like their bit patterns; the id breaks ties.
 std::uint64_t depth_key(float depth, std::uint32_t id) {

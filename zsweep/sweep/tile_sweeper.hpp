@@ -121,12 +121,13 @@ class TileSweeper {
   // Composites everything left and writes the rectangle's pixels into `image`.
   void finish(Image& image) {
     composite_before(std::numeric_limits<float>::infinity());
+    // A pixel's last entry stays until here, and a pixel that never held two is never queued.
+    if (counts_.entries_inserted > 0) counts_.peak_list_length = std::max(counts_.peak_list_length, 1u);
     const int w = rect_.width();
     for (int y = rect_.y0; y < rect_.y1; ++y)
       for (int x = rect_.x0; x < rect_.x1; ++x) {
         const std::size_t p = static_cast<std::size_t>(y - rect_.y0) * w + (x - rect_.x0);
         if (PixelNode* last = head_[p]) {  // the final exit: nothing behind it
-          counts_.peak_list_length = std::max(counts_.peak_list_length, 1u);  // never queued if alone
           ++counts_.entries_composited;
           nodes_.release(last);
           head_[p] = tail_[p] = nullptr;
