@@ -19,8 +19,9 @@ struct SeriesLanes {
   alignas(64) double lo_r[kLanes], lo_g[kLanes], lo_b[kLanes], hi_r[kLanes], hi_g[kLanes], hi_b[kLanes];
   alignas(64) double r[kLanes], g[kLanes], b[kLanes], t[kLanes];
 
-  void push(int i, const TfPieces::Piece& pc, double u0v, double u1v, double lenv, double xv, double yv) {
-    const int k = size++;
+  // Lane k (the caller counts lanes in a register: a count kept here would put a store and
+  // reload on every segment's critical path).
+  void put(int k, int i, const TfPieces::Piece& pc, double u0v, double u1v, double lenv, double xv, double yv) {
     slot[k] = i;
     u0[k] = u0v;
     u1[k] = u1v;
@@ -72,7 +73,7 @@ ZS_SIMD_CLONES void integrate_quarter_lanes(SeriesLanes& l) {
 void LinearExactIntegrator::integrate_batch(SegmentBatch& batch) const {
   SeriesLanes thin, quarter;
   int other[kLanes];
-  int others = 0;
+  int others = 0, thins = 0, quarters = 0;
   // The previous segment's back end: a ray's next segment usually starts there, in the same
   // piece, and then needs no lookup (find(s) is that piece whenever s_lo <= s < s_hi).
   const TfPieces::Piece* back_piece = nullptr;
@@ -97,16 +98,18 @@ void LinearExactIntegrator::integrate_batch(SegmentBatch& batch) const {
       const double x = k0 * len, y = k1 * len;
       const double sum = x + y;
       if (sum <= kThin) {
-        thin.push(i, *pc, u0, u1, len, x, y);
+        thin.put(thins++, i, *pc, u0, u1, len, x, y);
         continue;
       }
       if (sum <= kQuarter) {
-        quarter.push(i, *pc, u0, u1, len, x, y);
+        quarter.put(quarters++, i, *pc, u0, u1, len, x, y);
         continue;
       }
     }
     other[others++] = i;
   }
+  thin.size = thins;
+  quarter.size = quarters;
   integrate_thin_lanes(thin);
   integrate_quarter_lanes(quarter);
   thin.scatter(batch);

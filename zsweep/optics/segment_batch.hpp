@@ -16,8 +16,9 @@ struct SegmentBatch {
   // In: the ray (pixel) each segment belongs to, its scalars (front, back) and world length.
   alignas(64) std::uint32_t ray[kCapacity];
   alignas(64) double s0[kCapacity], s1[kCapacity], length[kCapacity];
-  // Out: SegmentLight in columns.
-  alignas(64) double r[kCapacity], g[kCapacity], b[kCapacity], transmittance[kCapacity];
+  // Out: each segment's r, g, b and transmittance rounded to float, the precision the pixels
+  // accumulate in, side by side so a pixel takes a segment in one vector operation.
+  alignas(64) float light[kCapacity][4];
 
   bool full() const { return size == kCapacity; }
   void push(std::uint32_t pixel, double front, double back, double len) {
@@ -28,10 +29,10 @@ struct SegmentBatch {
     ++size;
   }
   void set(int i, const SegmentLight& s) {
-    r[i] = s.r;
-    g[i] = s.g;
-    b[i] = s.b;
-    transmittance[i] = s.transmittance;
+    light[i][0] = static_cast<float>(s.r);
+    light[i][1] = static_cast<float>(s.g);
+    light[i][2] = static_cast<float>(s.b);
+    light[i][3] = static_cast<float>(s.transmittance);
   }
 };
 

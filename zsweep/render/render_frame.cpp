@@ -12,6 +12,7 @@
 
 #include <tbb/parallel_sort.h>
 
+#include "zsweep/core/radix_sort.hpp"
 #include "zsweep/core/thread_cpu_clock.hpp"
 #include "zsweep/optics/optics_spec.hpp"
 #include "zsweep/policy/adaptive_tiling.hpp"
@@ -37,11 +38,11 @@ float key_depth(std::uint64_t key) { return std::bit_cast<float>(static_cast<std
 constexpr std::size_t kFaceLookahead = 8;
 
 // Everything one worker owns during a frame.
-template <bool Ortho, class Nodes, class Integrator>
+template <bool Ortho, class Blocks, class Integrator>
 struct Worker {
-  Nodes nodes;
-  TileSweeper<Ortho, Nodes, Integrator> sweeper;
-  std::vector<std::uint64_t> keys;
+  Blocks blocks;
+  TileSweeper<Ortho, Blocks, Integrator> sweeper;
+  std::vector<std::uint64_t> keys, scratch;
   std::vector<std::uint32_t> vertex_stamp;
   std::vector<std::uint32_t> face_stamp;  // octree culling: faces already taken for this tile
   std::vector<TileRecord> records;
@@ -49,12 +50,12 @@ struct Worker {
 
   Worker(const Integrator& integrator, const Camera& camera, const MeshTopology& topo, const ViewSetup& view,
          float opaque_below, std::size_t vertices, std::size_t faces)
-      : sweeper(nodes, integrator, camera, topo.face_cells.data(), view.far_faces, opaque_below),
+      : sweeper(blocks, integrator, camera, topo.face_cells.data(), view.far_faces, opaque_below),
         vertex_stamp(vertices, ~0u),
         face_stamp(faces, ~0u) {}
 };
 
-template <bool Ortho, class Nodes, class Integrator>
+template <bool Ortho, class Blocks, class Integrator>
 struct FrameSweep {
   const Scene& scene;
   const MeshTopology& topo;
@@ -107,14 +108,14 @@ struct FrameSweep {
     frame.stats.cull_s = seconds_between(t_cull, Clock::now());
 
     const int threads = std::max(1, options.threads);
-    std::vector<std::unique_ptr<Worker<Ortho, Nodes, Integrator>>> workers;
+    std::vector<std::unique_ptr<Worker<Ortho, Blocks, Integrator>>> workers;
     for (int w = 0; w < threads; ++w)
-      workers.push_back(std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, topo, view, opaque_below(), scene.mesh->vertex_count(),
+      workers.push_back(std::make_unique<Worker<Ortho, Blocks, Integrator>>(integrator, camera, topo, view, opaque_below(), scene.mesh->vertex_count(),
                                                                use_octree ? topo.face_count() : 0));
 
     const auto t_sweep = Clock::now();
     run_tiles(options.scheduler, threads, tiles.size(), [&](int w, std::size_t t) {
-      Worker<Ortho, Nodes, Integrator>& me = *workers[w];
+      Worker<Ortho, Blocks, Integrator>& me = *workers[w];
       TileRecord rec;
       rec.rect = tiles[t];
       rec.worker = w;
@@ -137,10 +138,11 @@ struct FrameSweep {
               me.keys.push_back(depth_key(view.face_near[f], f));
           }
         }
+        std::sort(me.keys.begin(), me.keys.end());
       } else {
         for (std::uint32_t f : bins.row(t)) me.keys.push_back(depth_key(view.face_near[f], f));
+        radix_sort_by_high_word(me.keys, me.scratch);  // a bin lists its faces in id order
       }
-      std::sort(me.keys.begin(), me.keys.end());
       rec.candidate_faces = me.keys.size();
       me.sweeper.begin(tiles[t]);
       float target = -std::numeric_limits<float>::infinity();
@@ -184,7 +186,7 @@ struct FrameSweep {
 
   void run_original() {
     const TetMesh& mesh = *scene.mesh;
-    auto worker = std::make_unique<Worker<Ortho, Nodes, Integrator>>(integrator, camera, topo, view, opaque_below(), 0, 0);
+    auto worker = std::make_unique<Worker<Ortho, Blocks, Integrator>>(integrator, camera, topo, view, opaque_below(), 0, 0);
     observe_begin(0);
     const auto t_sweep = Clock::now();
     const double cpu0 = thread_cpu_seconds();  // the parallel sort's helpers not counted
@@ -230,17 +232,18 @@ struct FrameSweep {
     observe_end(0, rec);
     worker->records.push_back(rec);
     frame.stats.sweep_s = rec.end_s;
-    std::vector<std::unique_ptr<Worker<Ortho, Nodes, Integrator>>> workers;
+    std::vector<std::unique_ptr<Worker<Ortho, Blocks, Integrator>>> workers;
     workers.push_back(std::move(worker));
     merge(workers);
   }
 
-  void merge(std::vector<std::unique_ptr<Worker<Ortho, Nodes, Integrator>>>& workers) {
+  void merge(std::vector<std::unique_ptr<Worker<Ortho, Blocks, Integrator>>>& workers) {
     FrameStats& s = frame.stats;
     s.threads = static_cast<int>(workers.size());
     for (auto& w : workers) {
       s.worker_busy_s.push_back(w->busy_s);
       s.peak_live_nodes += w->sweeper.peak_live_entries();
+      s.peak_list_bytes += w->sweeper.peak_list_bytes();
       for (TileRecord& r : w->records) {
         SweepCounts& c = s.counts;
         c.faces_projected += r.counts.faces_projected;
@@ -256,10 +259,9 @@ struct FrameSweep {
         frame.tiles.push_back(r);
       }
 #ifdef ZS_COUNT_INVARIANTS
-      assert(w->nodes.count.live == 0 && "every pixel-list node is freed by the end of the frame");
+      assert(w->blocks.count.live == 0 && "every pixel-list block is freed by the end of the frame");
 #endif
     }
-    s.peak_list_bytes = s.peak_live_nodes * sizeof(PixelNode);
     std::sort(frame.tiles.begin(), frame.tiles.end(), [](const TileRecord& a, const TileRecord& b) {
       return a.rect.y0 != b.rect.y0 ? a.rect.y0 < b.rect.y0 : a.rect.x0 < b.rect.x0;
     });
@@ -277,13 +279,13 @@ void sweep_with_policies(const Scene& scene, const MeshTopology& topo, const Cam
   const AnyIntegrator integrator = make_integrator(scene.tf, options.optics);
   std::visit(
       [&](auto proto, const auto& integ) {
-        using Nodes = decltype(proto);
+        using Blocks = decltype(proto);
         using Integrator = std::decay_t<decltype(integ)>;
-        FrameSweep<Ortho, Nodes, Integrator> sweep{scene, topo, camera, options, view, integ, octree, frame};
+        FrameSweep<Ortho, Blocks, Integrator> sweep{scene, topo, camera, options, view, integ, octree, frame};
         if (options.algorithm == Algorithm::Original) sweep.run_original();
         else sweep.run_tiled();
       },
-      make_node_allocator(options.allocator), integrator);
+      make_list_allocator(options.allocator), integrator);
 }
 
 Frame render_frame_in_arena(const Scene& scene, const MeshTopology& topo, const Camera& camera,

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "zsweep/optics/optics_spec.hpp"
-#include "zsweep/policy/node_allocator.hpp"
+#include "zsweep/policy/list_allocator.hpp"
 #include "zsweep/policy/scheduler.hpp"
 #include "zsweep/policy/tile_cost.hpp"
 #include "zsweep/policy/tiling.hpp"

@@ -2,6 +2,7 @@
 // the per-pixel accumulators, projection of faces into the lists, and compositing up to a depth.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -9,13 +10,18 @@
 #include <limits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #include "zsweep/image/image.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
 #include "zsweep/optics/optical_model.hpp"
 #include "zsweep/optics/segment_batch.hpp"
 #include "zsweep/raster/camera.hpp"
 #include "zsweep/raster/face_raster.hpp"
-#include "zsweep/sweep/pixel_node.hpp"
+#include "zsweep/policy/list_allocator.hpp"
+#include "zsweep/sweep/pixel_entry.hpp"
 
 namespace zs {
 
@@ -32,16 +38,16 @@ struct SweepCounts {
   std::uint32_t peak_list_length = 0;
 };
 
-template <bool Orthographic, class Nodes, class Integrator>
+template <bool Orthographic, class Blocks, class Integrator>
 class TileSweeper {
  public:
   // Early ray termination: a pixel whose transmittance has fallen to `opaque_below` or less
   // takes no more entries and integrates nothing more (0: never).
   // `face_cells`: the two cells of each face (MeshTopology::face_cells), to order coincident faces.
   // `far_faces`: the frame's exact edges of faces beyond the guard band.
-  TileSweeper(Nodes& nodes, const Integrator& integrator, const Camera& camera,
+  TileSweeper(Blocks& blocks, const Integrator& integrator, const Camera& camera,
               const std::array<CellId, 2>* face_cells, const FarFaces& far_faces, float opaque_below = 0)
-      : nodes_(nodes),
+      : blocks_(blocks),
         integrator_(integrator),
         camera_(camera),
         face_cells_(face_cells),
@@ -51,8 +57,8 @@ class TileSweeper {
   void begin(const PixelRect& rect) {
     rect_ = rect;
     const std::size_t n = static_cast<std::size_t>(rect.area());
-    head_.assign(n, nullptr);
-    tail_.assign(n, nullptr);
+    block_.assign(n, nullptr);
+    capacity_.assign(n, 0);
     light_.assign(n * 4, 0.0f);
     for (std::size_t i = 0; i < n; ++i) light_[i * 4 + 3] = 1.0f;  // transmittance
     inside_.assign(n, 0);
@@ -99,6 +105,7 @@ class TileSweeper {
 #endif
     // Lists only grow between passes, so every peak is reached just before one.
     peak_live_ = std::max(peak_live_, counts_.entries_inserted - counts_.entries_composited);
+    peak_bytes_ = std::max(peak_bytes_, list_bytes_);
     // Entries nearer than this are final and so is any near-tied cluster among them: no face
     // still unprojected can land within a tie of them.
     const float final_below = std::isinf(depth) ? depth : depth - kTieTolerance * std::fabs(depth);
@@ -115,8 +122,10 @@ class TileSweeper {
     flush_segments();  // before any insert reads a pixel's transmittance
   }
 
-  // The most entries alive at once in any tile this sweeper swept.
+  // The most entries alive at once in any tile this sweeper swept, and the most bytes of
+  // list blocks held at once (blocks only grow until the tile ends).
   std::uint64_t peak_live_entries() const { return peak_live_; }
+  std::uint64_t peak_list_bytes() const { return peak_bytes_; }
 
   // Composites everything left and writes the rectangle's pixels into `image`.
   void finish(Image& image) {
@@ -127,11 +136,12 @@ class TileSweeper {
     for (int y = rect_.y0; y < rect_.y1; ++y)
       for (int x = rect_.x0; x < rect_.x1; ++x) {
         const std::size_t p = static_cast<std::size_t>(y - rect_.y0) * w + (x - rect_.x0);
-        if (PixelNode* last = head_[p]) {  // the final exit: nothing behind it
-          ++counts_.entries_composited;
-          nodes_.release(last);
-          head_[p] = tail_[p] = nullptr;
-          length_[p] = 0;
+        counts_.entries_composited += length_[p];  // the final exit: nothing behind it
+        length_[p] = 0;
+        if (block_[p]) {
+          blocks_.release(block_[p], capacity_[p]);
+          block_[p] = nullptr;
+          capacity_[p] = 0;
         }
         float* out = image.pixel(x, y);
         out[0] = light_[p * 4 + 0];
@@ -139,7 +149,8 @@ class TileSweeper {
         out[2] = light_[p * 4 + 2];
         out[3] = 1.0f - light_[p * 4 + 3];
       }
-    nodes_.end_tile();
+    list_bytes_ = 0;
+    blocks_.end_tile();
   }
 
   SweepCounts& counts() { return counts_; }
@@ -155,34 +166,42 @@ class TileSweeper {
 #ifdef ZS_COUNT_INVARIANTS
     assert(!(fs.depth < front_) && "an entry landed before the last compositing front");
 #endif
-    PixelNode* n = nodes_.allocate();
-    n->depth = fs.depth;
-    n->scalar = fs.scalar;
-    n->tag = tag;
-    PixelNode* after = tail_[p];
-    if (after && !entry_before(fs.depth, tag, after->depth, after->tag)) [[likely]] {  // appended
-      n->prev = after;
-      n->next = nullptr;
-      after->next = n;
-      tail_[p] = n;
-    } else {
-      while (after && entry_before(fs.depth, tag, after->depth, after->tag)) after = after->prev;
-      n->prev = after;
-      n->next = after ? after->next : head_[p];
-      (after ? after->next : head_[p]) = n;
-      (n->next ? n->next->prev : tail_[p]) = n;
+    const std::uint32_t n = length_[p];
+    if (n == capacity_[p]) [[unlikely]] grow(p);
+    PixelEntry* e = block_[p];
+    std::uint32_t at = n;
+    if (n > 0 && entry_before(fs.depth, tag, e[n - 1].depth, e[n - 1].tag)) [[unlikely]] {
+      do {
+        e[at] = e[at - 1];
+        --at;
+      } while (at > 0 && entry_before(fs.depth, tag, e[at - 1].depth, e[at - 1].tag));
     }
+    e[at] = {fs.depth, fs.scalar, tag};
+    length_[p] = n + 1;
     // A pixel is queued from its second entry on; compositing dequeues it below two, so the
     // step to two is the only one that can find it unqueued.
-    if (++length_[p] == 2) touched_.push_back(static_cast<std::uint32_t>(p));
+    if (n + 1 == 2) touched_.push_back(static_cast<std::uint32_t>(p));
+  }
+
+  // A full block is replaced by one twice its size.
+  [[gnu::noinline]] void grow(std::size_t p) {
+    const std::uint32_t old = capacity_[p], capacity = old ? 2 * old : kFirstBlock;
+    PixelEntry* block = blocks_.allocate(capacity);
+    if (old) {
+      std::copy_n(block_[p], length_[p], block);
+      blocks_.release(block_[p], old);
+    }
+    block_[p] = block;
+    capacity_[p] = capacity;
+    list_bytes_ += std::uint64_t(capacity - old) * sizeof(PixelEntry);
   }
 
   void composite_pixel(std::size_t p, float final_below) {
-    PixelNode* node = head_[p];
-    if (!node) return;
-    if (last_tag_[p] == kNoTag && node->next && near_tie(node->depth, node->next->depth)) [[unlikely]] {
-      node = next_in_cell(p, nullptr, final_below);
-      if (!node) return;
+    const std::uint32_t n = length_[p];
+    PixelEntry* e = block_[p];
+    if (n < 2) return;
+    if (last_tag_[p] == kNoTag && near_tie(e[0].depth, e[1].depth)) [[unlikely]] {
+      if (!order_cluster(p, kAtHead, final_below)) return;
     }
     const float* light = &light_[p * 4];
     double length_scale = 1.0;
@@ -191,35 +210,33 @@ class TileSweeper {
       const int y = rect_.y0 + static_cast<int>(p / rect_.width());
       length_scale = camera_.length_per_depth(x + 0.5, y + 0.5);
     }
-    // The pixel's state in registers for the walk; next_in_cell reads it from the arrays.
+    // The pixel's state in registers for the walk; order_cluster reads it from the arrays.
     int inside = inside_[p];
-    std::uint32_t last_tag = last_tag_[p], composited = 0;
-    while (PixelNode* back = node->next) {
-      if (!(back->depth < final_below)) break;
-      if (back->next && near_tie(back->depth, back->next->depth)) [[unlikely]] {
+    std::uint32_t last_tag = last_tag_[p], i = 0;
+    for (; i + 1 < n; ++i) {
+      if (!(e[i + 1].depth < final_below)) break;
+      if (i + 2 < n && near_tie(e[i + 1].depth, e[i + 2].depth)) [[unlikely]] {
         inside_[p] = static_cast<std::int16_t>(inside);
         last_tag_[p] = last_tag;
-        back = next_in_cell(p, node, final_below);
-        if (!back) break;
+        if (!order_cluster(p, i, final_below)) break;
       }
-      const std::uint32_t tag = node->tag;
+      const PixelEntry& node = e[i];
+      const PixelEntry& back = e[i + 1];
+      const std::uint32_t tag = node.tag;
       inside += int((tag & kBoundaryEnter) != 0) - int((tag & kBoundaryExit) != 0);
       if (inside > 0 && light[3] > opaque_below_) {
-        const double len = std::max(0.0, double(back->depth) - double(node->depth)) * length_scale;
-        segments_.push(static_cast<std::uint32_t>(p), node->scalar, back->scalar, len);
+        const double len = std::max(0.0, double(back.depth) - double(node.depth)) * length_scale;
+        segments_.push(static_cast<std::uint32_t>(p), node.scalar, back.scalar, len);
         if (segments_.full()) flush_segments();
       }
       last_tag = tag;
-      nodes_.release(node);
-      ++composited;
-      node = back;
     }
     inside_[p] = static_cast<std::int16_t>(inside);
     last_tag_[p] = last_tag;
-    length_[p] -= composited;
-    counts_.entries_composited += composited;
-    node->prev = nullptr;
-    head_[p] = node;
+    // What is left (a few entries) moves to the front of the block.
+    if (i > 0) std::copy(e + i, e + n, e);
+    length_[p] = n - i;
+    counts_.entries_composited += i;
   }
 
   // Integrates the queued segments and composites each onto its pixel, in queue order (each
@@ -227,53 +244,66 @@ class TileSweeper {
   // segment was queued takes nothing more, as if the segment had not been queued.
   void flush_segments() {
     integrate_batch(integrator_, segments_);
-    for (int i = 0; i < segments_.size; ++i) {
-      float* light = &light_[std::size_t(segments_.ray[i]) * 4];
-      const float t = light[3];
-      if (!(t > opaque_below_)) continue;
-      light[0] += t * static_cast<float>(segments_.r[i]);
-      light[1] += t * static_cast<float>(segments_.g[i]);
-      light[2] += t * static_cast<float>(segments_.b[i]);
-      light[3] = t * static_cast<float>(segments_.transmittance[i]);
-      ++counts_.segments_integrated;
-    }
+    for (int i = 0; i < segments_.size; ++i)
+      counts_.segments_integrated += composite_segment(&light_[std::size_t(segments_.ray[i]) * 4], segments_.light[i]);
     segments_.size = 0;
+  }
+
+  // C += T·L_seg, T *= T_seg on one pixel's (r, g, b, T), in float; false (nothing done) once
+  // the pixel is opaque. One vector operation each where SSE is there.
+  bool composite_segment(float* pixel, const float* segment) const {
+#if defined(__SSE2__)
+    const __m128 light = _mm_loadu_ps(pixel);
+    const __m128 t = _mm_shuffle_ps(light, light, _MM_SHUFFLE(3, 3, 3, 3));
+    if (!(_mm_cvtss_f32(t) > opaque_below_)) return false;
+    const __m128 seen = _mm_mul_ps(t, _mm_loadu_ps(segment));
+    // Lane 3 becomes 0 + T·T_seg = T·T_seg exactly (T·T_seg ≥ 0).
+    const __m128 rgb = _mm_and_ps(light, _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1)));
+    _mm_storeu_ps(pixel, _mm_add_ps(rgb, seen));
+#else
+    const float t = pixel[3];
+    if (!(t > opaque_below_)) return false;
+    for (int c = 0; c < 3; ++c) pixel[c] += t * segment[c];
+    pixel[3] = t * segment[3];
+#endif
+    return true;
   }
 
   // Near-tied entries (coincident faces of different cells: a zero-volume cell, a seam, a
   // sliver thinner than float resolves, a pair that snapping inverted) reach the list in the
   // order rounding gives them, but a segment must lie inside one cell. Among the cluster of
-  // near-tied entries after `node` (nullptr: at the head, where the ray comes from outside
-  // the mesh), the one that leaves the cell the ray is in goes first. Decided only when the
-  // cluster is complete (all of it below `final_below`), so the order does not depend on when
-  // a compositing pass comes: returns nullptr until then.
-  PixelNode* next_in_cell(std::size_t p, PixelNode* node, float final_below) {
-    PixelNode* first = node ? node->next : head_[p];
-    PixelNode* end = first;
-    while (end && near_tie(first->depth, end->depth)) {
-      if (!(end->depth < final_below)) return nullptr;
-      end = end->next;
+  // near-tied entries after entry `at` (kAtHead: at the head, where the ray comes from outside
+  // the mesh), the one that leaves the cell the ray is in goes first, moved to just after
+  // `at`. Decided only when the cluster is complete (all of it below `final_below`), so the
+  // order does not depend on when a compositing pass comes: returns false until then.
+  bool order_cluster(std::size_t p, std::uint32_t at, float final_below) {
+    PixelEntry* e = block_[p];
+    const std::uint32_t n = length_[p], first = at == kAtHead ? 0 : at + 1;
+    std::uint32_t end = first;
+    while (end < n && near_tie(e[first].depth, e[end].depth)) {
+      if (!(e[end].depth < final_below)) return false;
+      ++end;
     }
-    const CellId cell = node ? cell_after(p, node) : kNoCell;
-    if (cell == kUnknownCell) return first;
-    for (PixelNode* e = first; e != end; e = e->next) {
-      const std::array<CellId, 2>& c = face_cells_[e->tag & kFaceIdMask];
+    const CellId cell = at == kAtHead ? kNoCell : cell_after(p, e[at]);
+    if (cell == kUnknownCell) return true;
+    for (std::uint32_t k = first; k != end; ++k) {
+      const std::array<CellId, 2>& c = face_cells_[e[k].tag & kFaceIdMask];
       if (c[0] != cell && c[1] != cell) continue;  // kNoCell: a boundary face
-      if (e != first) {
+      if (k != first) {
         // Where rounding or snapping inverted the pair, the cell boundary is the nearer depth.
-        e->depth = first->depth;
-        move_before(p, first, e);
+        e[k].depth = e[first].depth;
+        std::rotate(e + first, e + k, e + k + 1);
       }
-      return e;
+      return true;
     }
-    return first;
+    return true;
   }
 
   // The cell the ray is in just behind `node`: the one of node's cells the previous entry
   // did not share (kNoCell: outside the mesh), or kUnknownCell where the chain of cells is
   // broken.
-  CellId cell_after(std::size_t p, const PixelNode* node) const {
-    const std::array<CellId, 2>& n = face_cells_[node->tag & kFaceIdMask];
+  CellId cell_after(std::size_t p, const PixelEntry& node) const {
+    const std::array<CellId, 2>& n = face_cells_[node.tag & kFaceIdMask];
     if (last_tag_[p] != kNoTag) {
       const std::array<CellId, 2>& b = face_cells_[last_tag_[p] & kFaceIdMask];
       for (int i = 0; i < 2; ++i)
@@ -281,7 +311,7 @@ class TileSweeper {
     }
     if (n[1] != kNoCell) return kUnknownCell;
     // Entering or leaving through a boundary face: the crossing count says which.
-    const int inside = inside_[p] + ((node->tag & kBoundaryEnter) ? 1 : 0) - ((node->tag & kBoundaryExit) ? 1 : 0);
+    const int inside = inside_[p] + ((node.tag & kBoundaryEnter) ? 1 : 0) - ((node.tag & kBoundaryExit) ? 1 : 0);
     return inside > 0 ? n[0] : kNoCell;
   }
 
@@ -290,27 +320,19 @@ class TileSweeper {
   // near their shared edge), measured up to 1.6e-5 relative on sub-pixel slivers.
   static constexpr float kTieTolerance = 4e-5f;
   static bool near_tie(float a, float b) { return std::fabs(a - b) <= kTieTolerance * std::fabs(a); }
-  // Moves e (further down the list) to just before `first`.
-  void move_before(std::size_t p, PixelNode* first, PixelNode* e) {
-    e->prev->next = e->next;
-    (e->next ? e->next->prev : tail_[p]) = e->prev;
-    e->prev = first->prev;
-    e->next = first;
-    (first->prev ? first->prev->next : head_[p]) = e;
-    first->prev = e;
-  }
-
   static constexpr std::uint32_t kNoTag = ~0u;
   static constexpr CellId kUnknownCell = kNoCell - 1;
+  static constexpr std::uint32_t kAtHead = ~0u;
 
-  Nodes& nodes_;
+  Blocks& blocks_;
   const Integrator& integrator_;
   const Camera& camera_;
   const std::array<CellId, 2>* face_cells_;
   const FarFaces& far_faces_;
   float opaque_below_;
   PixelRect rect_;
-  std::vector<PixelNode*> head_, tail_;  // nearest and deepest entry of each pixel
+  std::vector<PixelEntry*> block_;     // each pixel's list, nearest first
+  std::vector<std::uint32_t> capacity_;  // entries its block holds (0: no block)
   std::vector<float> light_;          // r, g, b, transmittance per pixel
   std::vector<std::int16_t> inside_;  // boundary crossings so far: > 0 means inside the mesh
   std::vector<std::uint32_t> last_tag_;  // tag of the last composited entry (kNoTag: none)
@@ -319,6 +341,7 @@ class TileSweeper {
   SegmentBatch segments_;                // final segments not yet integrated
   SweepCounts counts_;
   std::uint64_t peak_live_ = 0;
+  std::uint64_t list_bytes_ = 0, peak_bytes_ = 0;
 #ifdef ZS_COUNT_INVARIANTS
   float front_ = 0;  // depth of the last compositing pass: no entry may land before it
 #endif

@@ -1,4 +1,4 @@
-// PixelNode: one intersection entry of a pixel list — depth, scalar and the face tag — and
+// PixelEntry: one intersection entry of a pixel list — depth, scalar and the face tag — and
 // the order the lists keep: by depth, ties by face id, so every schedule yields one sequence.
 #pragma once
 
@@ -8,14 +8,13 @@
 
 namespace zs {
 
-// Doubly linked: faces arrive in order of their nearest vertex, so a new entry belongs near
-// the back of its list (82% are appended on Post); inserting from the tail costs ~1 step.
-struct PixelNode {
+// A pixel's list is one contiguous block of these, nearest first (12 bytes, no links): faces
+// arrive in order of their nearest vertex, so 99% of entries on Post are appended, and a
+// compositing pass reads consecutive entries instead of chasing nodes.
+struct PixelEntry {
   float depth;
   float scalar;
   std::uint32_t tag;  // face id | boundary flags
-  PixelNode* next;    // deeper
-  PixelNode* prev;    // nearer
 };
 
 inline bool entry_before(float depth_a, std::uint32_t tag_a, float depth_b, std::uint32_t tag_b) {

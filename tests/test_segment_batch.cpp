@@ -1,0 +1,99 @@
+// Batched integration gives every segment exactly what integrate() gives it, and the radix sort
+// of a tile's sweep keys gives exactly std::sort's order.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "integrator_corpus.hpp"
+#include "zsweep/core/radix_sort.hpp"
+#include "zsweep/optics/constant_integrator.hpp"
+#include "zsweep/optics/linear_exact_integrator.hpp"
+#include "zsweep/optics/segment_batch.hpp"
+
+using namespace zs;
+using zs::test::CorpusSegment;
+using zs::test::IntegratorCorpus;
+
+namespace {
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The corpus, grouped by transfer function and batched in order. Every other segment is
+// chained to the one before it (its front scalar is the previous back scalar), the way a ray's
+// consecutive segments arrive, so the batch's reuse of the previous piece lookup is exercised.
+template <class Integrator>
+void require_batch_matches_integrate() {
+  static const IntegratorCorpus corpus(20240611, 100000);
+  std::map<const TransferFunction*, std::vector<CorpusSegment>> by_tf;
+  for (const CorpusSegment& s : corpus.segments()) by_tf[s.tf].push_back(s);
+  std::size_t checked = 0, chained = 0;
+  for (auto& [tf, segs] : by_tf) {
+    const Integrator integrator(*tf);
+    SegmentBatch batch;
+    std::vector<SegmentLight> expected;
+    auto flush = [&] {
+      integrate_batch(integrator, batch);
+      for (int i = 0; i < batch.size; ++i) {
+        const SegmentLight& e = expected[i];
+        INFO("segment s0 " << batch.s0[i] << " s1 " << batch.s1[i] << " length " << batch.length[i]);
+        REQUIRE(same_bits(batch.light[i][0], static_cast<float>(e.r)));
+        REQUIRE(same_bits(batch.light[i][1], static_cast<float>(e.g)));
+        REQUIRE(same_bits(batch.light[i][2], static_cast<float>(e.b)));
+        REQUIRE(same_bits(batch.light[i][3], static_cast<float>(e.transmittance)));
+        ++checked;
+      }
+      batch.size = 0;
+      expected.clear();
+    };
+    for (std::size_t k = 0; k < segs.size(); ++k) {
+      double s0 = segs[k].s0;
+      if (k % 2 == 1 && batch.size > 0) {
+        s0 = batch.s1[batch.size - 1];
+        ++chained;
+      }
+      batch.push(static_cast<std::uint32_t>(k), s0, segs[k].s1, segs[k].length);
+      expected.push_back(integrator.integrate(s0, segs[k].s1, segs[k].length));
+      if (batch.full()) flush();
+    }
+    flush();
+  }
+  REQUIRE(checked == corpus.segments().size());
+  REQUIRE(chained > 40000);
+}
+
+}  // namespace
+
+TEST_CASE("linear-exact: a batch integrates every corpus segment bit for bit as integrate() does", "[optics]") {
+  require_batch_matches_integrate<LinearExactIntegrator>();
+}
+
+TEST_CASE("an integrator without its own batch path is called segment by segment", "[optics]") {
+  require_batch_matches_integrate<ConstantIntegrator>();
+}
+
+TEST_CASE("radix sort by high word leaves keys in std::sort's order", "[sweep]") {
+  std::mt19937_64 rng(7);
+  std::vector<std::uint64_t> scratch;
+  // Sizes either side of the comparison-sort cut-off; depths spread over all digits, confined
+  // to one top digit (a pass skipped), or heavily tied (the low word decides).
+  for (std::size_t n : {0u, 1u, 2u, 100u, 511u, 512u, 5000u, 70000u}) {
+    for (int spread = 0; spread < 3; ++spread) {
+      std::vector<std::uint64_t> keys;
+      for (std::uint32_t id = 0; id < n; ++id) {
+        std::uint32_t high = static_cast<std::uint32_t>(rng());
+        if (spread == 1) high = 0x3f800000u | (high & 0x3fffffu);  // one exponent: top digits equal
+        if (spread == 2) high = 0x40000000u + static_cast<std::uint32_t>(rng() % 7);
+        keys.push_back((std::uint64_t(high) << 32) | id);  // ids ascending: the precondition
+      }
+      std::vector<std::uint64_t> want = keys;
+      std::sort(want.begin(), want.end());
+      radix_sort_by_high_word(keys, scratch);
+      INFO("n " << n << " spread " << spread);
+      REQUIRE(keys == want);
+    }
+  }
+}
