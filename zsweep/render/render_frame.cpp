@@ -1,7 +1,6 @@
 #include "zsweep/render/render_frame.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -18,6 +17,7 @@
 #include "zsweep/policy/adaptive_tiling.hpp"
 #include "zsweep/raster/view_setup.hpp"
 #include "zsweep/sweep/face_bins.hpp"
+#include "zsweep/sweep/sweep_key.hpp"
 #include "zsweep/sweep/tile_sweeper.hpp"
 
 namespace zs {
@@ -29,12 +29,6 @@ double seconds_between(Clock::time_point a, Clock::time_point b) { return std::c
 // A tile's thread CPU time, unlike its wall time, is what the schedule simulator should be fed.
 double thread_cpu_seconds() { return 1e-9 * double(thread_cpu_ns()); }
 
-// Sort key: non-negative float depths order like their bit patterns; the id breaks ties.
-std::uint64_t depth_key(float depth, std::uint32_t id) {
-  return (std::uint64_t(std::bit_cast<std::uint32_t>(std::max(0.0f, depth))) << 32) | id;
-}
-
-float key_depth(std::uint64_t key) { return std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32)); }
 constexpr std::size_t kFaceLookahead = 8;
 
 // Everything one worker owns during a frame.
@@ -103,7 +97,7 @@ struct FrameSweep {
             ? adaptive_tiles(view, W, H, options.tiling.max_share, options.tile_cost).tiles
             : uniform_tiles(W, H, options.tiling.nx, options.tiling.ny);
     const bool use_octree = options.culling == Culling::Octree;
-    const Csr bins = use_octree ? Csr{} : bin_faces(view, tiles, W, H);
+    const FaceBins bins = use_octree ? FaceBins{} : bin_faces(view, tiles, W, H);
     const std::vector<PixelRect> leaf_rects = use_octree ? project_leaves(*octree, camera) : std::vector<PixelRect>{};
     frame.stats.cull_s = seconds_between(t_cull, Clock::now());
 
@@ -140,7 +134,8 @@ struct FrameSweep {
         }
         std::sort(me.keys.begin(), me.keys.end());
       } else {
-        for (std::uint32_t f : bins.row(t)) me.keys.push_back(depth_key(view.face_near[f], f));
+        const std::span<const std::uint64_t> row = bins.row(t);
+        me.keys.assign(row.begin(), row.end());
         radix_sort_by_high_word(me.keys, me.scratch);  // a bin lists its faces in id order
       }
       rec.candidate_faces = me.keys.size();
@@ -152,13 +147,13 @@ struct FrameSweep {
         // A tile's faces in depth order are scattered through the frame's arrays (hundreds of
         // MB on SPX3): fetch the set-up of a face a few steps ahead.
         if (k + kFaceLookahead < n_keys) {
-          const auto ahead = static_cast<std::uint32_t>(me.keys[k + kFaceLookahead]);
+          const std::uint32_t ahead = key_id(me.keys[k + kFaceLookahead]);
           __builtin_prefetch(&view.faces[ahead]);
           __builtin_prefetch(&view.face_target[ahead]);
           __builtin_prefetch(&topo.faces[ahead]);
         }
         const std::uint64_t key = me.keys[k];
-        const auto f = static_cast<std::uint32_t>(key);
+        const std::uint32_t f = key_id(key);
         const float near = key_depth(key);  // = view.face_near[f], which is never negative
         maybe_composite(me.sweeper, near, target, step++, rec.composite_s, view.face_target[f]);
         for (VertexId v : topo.faces[f])

@@ -4,6 +4,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "zsweep/sweep/sweep_key.hpp"
+
 namespace zs {
 namespace {
 
@@ -53,7 +55,7 @@ struct TileLocator {
 
 }  // namespace
 
-Csr bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height) {
+FaceBins bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height) {
   const TileLocator loc(tiles, width, height);
   const PixelRect screen{0, 0, width, height};
   const std::size_t nf = view.faces.size(), nt = tiles.size();
@@ -85,7 +87,7 @@ Csr bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int wi
     std::uint64_t* mine = &count[c * nt];
     each_face_tile(c, stamp, [&](std::uint32_t t, std::uint32_t) { ++mine[t]; });
   });
-  Csr bins;
+  FaceBins bins;
   bins.offsets.assign(nt + 1, 0);
   std::uint64_t at = 0;
   for (std::size_t t = 0; t < nt; ++t) {
@@ -96,10 +98,11 @@ Csr bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int wi
     }
     bins.offsets[t + 1] = at;
   }
-  bins.items.resize(at);
+  bins.keys.resize(at);
   for_each_chunk([&](std::size_t c, std::vector<std::uint32_t>& stamp) {
     std::uint64_t* cursor = &count[c * nt];
-    each_face_tile(c, stamp, [&](std::uint32_t t, std::uint32_t f) { bins.items[cursor[t]++] = f; });
+    each_face_tile(c, stamp,
+                   [&](std::uint32_t t, std::uint32_t f) { bins.keys[cursor[t]++] = depth_key(view.face_near[f], f); });
   });
   return bins;
 }
