@@ -31,7 +31,7 @@ void declare(Args& args) {
               "original,1x1,2x2,4x4,8x8,16x16,32x32")
       .option("geometry", "LIST", "cache geometries, comma-separated: r12000|r12000-d32|modern", "r12000")
       .option("culling", "C", "tiled culling: bins|octree", "bins")
-      .option("allocator", "A", "pixel-list nodes: heap|pool|arena|tbb", "pool")
+      .option("allocator", "A", "pixel-list blocks: heap|pool|arena|tbb", "pool")
       .option("composite", "WHEN", "compositing trigger: target-z|every:N|end", "target-z")
       .option("optics", "NAME", "segment integrator (as zsweep render --optics)", "quadrature:4")
       .option("early-termination", "EPS", "stop a ray once its opacity reaches 1 - EPS (0: never)", "0")

@@ -27,7 +27,7 @@ int cmd_render(int argc, char** argv) {
       .option("tiling", "T", "XxY (e.g. 16x16, 1x1), adaptive or adaptive:SHARE (max share of the estimated cost per tile)", "16x16")
       .option("scheduler", "S", "static|dynamic|work-stealing", "dynamic")
       .option("threads", "N", "worker threads", "1")
-      .option("allocator", "A", "pixel-list nodes: heap|pool|arena|tbb", "pool")
+      .option("allocator", "A", "pixel-list blocks: heap|pool|arena|tbb", "pool")
       .option("composite", "WHEN", "compositing trigger: target-z|every:N|end", "target-z")
       .option("optics", "NAME", "segment integrator: constant|taylor[:STEPS]|linear-exact|preintegrated[:TABLE]|quadrature[:POINTS]",
               "linear-exact")
