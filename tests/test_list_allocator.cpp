@@ -38,6 +38,7 @@ TEST_CASE("list allocators: blocks of every size are disjoint and reusable acros
           std::mt19937 rng(3);
           std::uint32_t mark = 0;
           for (int tile = 0; tile < 6; ++tile) {
+            INFO(allocator_name(kind) << " tile " << tile);
             // Tile 3 grows a few lists far past the arena's chunk size.
             const int lists = tile == 3 ? 8 : 300;
             std::vector<Held> held;
@@ -55,7 +56,6 @@ TEST_CASE("list allocators: blocks of every size are disjoint and reusable acros
               }
               held.push_back(h);
             }
-            INFO(allocator_name(kind) << " tile " << tile);
             for (const Held& h : held) REQUIRE(intact(h));  // nothing handed out twice
             for (const Held& h : held) blocks.release(h.block, h.capacity);
             blocks.end_tile();

@@ -8,15 +8,19 @@
 
 namespace zs {
 
-struct Csr {
+// Items: the container of all rows' items, one after another.
+template <class Items>
+struct BasicCsr {
   std::vector<std::uint64_t> offsets{0};
-  std::vector<std::uint32_t> items;
+  Items items;
 
   std::size_t rows() const { return offsets.size() - 1; }
-  std::span<const std::uint32_t> row(std::size_t r) const {
+  std::span<const typename Items::value_type> row(std::size_t r) const {
     return {items.data() + offsets[r], items.data() + offsets[r + 1]};
   }
   std::size_t bytes() const { return offsets.size() * sizeof(offsets[0]) + items.size() * sizeof(items[0]); }
 };
+
+using Csr = BasicCsr<std::vector<std::uint32_t>>;
 
 }  // namespace zs

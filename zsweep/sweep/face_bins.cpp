@@ -98,11 +98,11 @@ FaceBins bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, i
     }
     bins.offsets[t + 1] = at;
   }
-  bins.keys.resize(at);
+  bins.items.resize(at);
   for_each_chunk([&](std::size_t c, std::vector<std::uint32_t>& stamp) {
     std::uint64_t* cursor = &count[c * nt];
     each_face_tile(c, stamp,
-                   [&](std::uint32_t t, std::uint32_t f) { bins.keys[cursor[t]++] = depth_key(view.face_near[f], f); });
+                   [&](std::uint32_t t, std::uint32_t f) { bins.items[cursor[t]++] = depth_key(view.face_near[f], f); });
   });
   return bins;
 }

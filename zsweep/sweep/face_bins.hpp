@@ -3,10 +3,10 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "zsweep/core/big_vector.hpp"
+#include "zsweep/core/csr.hpp"
 #include "zsweep/raster/face_raster.hpp"
 #include "zsweep/raster/view_setup.hpp"
 
@@ -14,14 +14,8 @@ namespace zs {
 
 // Row t: tile t's faces as sweep keys (depth_key of face_near and id), in ascending face id.
 // Keys rather than ids, so a tile's sweep reads its faces' depths from one contiguous row
-// instead of gathering them from the frame's arrays.
-struct FaceBins {
-  std::vector<std::uint64_t> offsets{0};
-  BigVector<std::uint64_t> keys;
-  std::span<const std::uint64_t> row(std::size_t t) const {
-    return {keys.data() + offsets[t], keys.data() + offsets[t + 1]};
-  }
-};
+// instead of gathering them from the frame's arrays; unzeroed, every key is written.
+using FaceBins = BasicCsr<BigVector<std::uint64_t>>;
 
 // Tiles must partition the W×H screen.
 FaceBins bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height);

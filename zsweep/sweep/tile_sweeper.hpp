@@ -66,6 +66,7 @@ class TileSweeper {
     length_.assign(n, 0);
     touched_.clear();
     counts_ = {};
+    list_bytes_ = 0;
 #ifdef ZS_COUNT_INVARIANTS
     front_ = -std::numeric_limits<float>::infinity();
 #endif
@@ -137,19 +138,13 @@ class TileSweeper {
       for (int x = rect_.x0; x < rect_.x1; ++x) {
         const std::size_t p = static_cast<std::size_t>(y - rect_.y0) * w + (x - rect_.x0);
         counts_.entries_composited += length_[p];  // the final exit: nothing behind it
-        length_[p] = 0;
-        if (block_[p]) {
-          blocks_.release(block_[p], capacity_[p]);
-          block_[p] = nullptr;
-          capacity_[p] = 0;
-        }
+        if (block_[p]) blocks_.release(block_[p], capacity_[p]);  // begin() resets the arrays
         float* out = image.pixel(x, y);
         out[0] = light_[p * 4 + 0];
         out[1] = light_[p * 4 + 1];
         out[2] = light_[p * 4 + 2];
         out[3] = 1.0f - light_[p * 4 + 3];
       }
-    list_bytes_ = 0;
     blocks_.end_tile();
   }
 
