@@ -25,14 +25,14 @@ bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 // The corpus, grouped by transfer function and batched in order. Every other segment is
 // chained to the one before it (its front scalar is the previous back scalar), the way a ray's
 // consecutive segments arrive, so the batch's reuse of the previous piece lookup is exercised.
-template <class Integrator>
-void require_batch_matches_integrate() {
+template <class Integrator, class Make>
+void require_batch_matches_integrate(Make make) {
   static const IntegratorCorpus corpus(20240611, 100000);
   std::map<const TransferFunction*, std::vector<CorpusSegment>> by_tf;
   for (const CorpusSegment& s : corpus.segments()) by_tf[s.tf].push_back(s);
   std::size_t checked = 0, chained = 0;
   for (auto& [tf, segs] : by_tf) {
-    const Integrator integrator(*tf);
+    const Integrator integrator = make(*tf);
     SegmentBatch batch;
     std::vector<SegmentLight> expected;
     auto flush = [&] {
@@ -68,11 +68,40 @@ void require_batch_matches_integrate() {
 }  // namespace
 
 TEST_CASE("linear-exact: a batch integrates every corpus segment bit for bit as integrate() does", "[optics]") {
-  require_batch_matches_integrate<LinearExactIntegrator>();
+  using Classifier = LinearExactIntegrator::Classifier;
+  // The corpus's random functions have 2–40 knots: the wide classifier takes those with at
+  // most 16 pieces, the scalar one the rest.
+  SECTION("best classifier") {
+    if (!LinearExactIntegrator(builtin_transfer_function("default")).wide_classifier())
+      WARN("this CPU has no AVX-512: the best classifier is the scalar one");
+    require_batch_matches_integrate<LinearExactIntegrator>([](const TransferFunction& tf) { return LinearExactIntegrator(tf); });
+  }
+  SECTION("scalar classifier") {
+    require_batch_matches_integrate<LinearExactIntegrator>(
+        [](const TransferFunction& tf) { return LinearExactIntegrator(tf, Classifier::Scalar); });
+  }
+}
+
+TEST_CASE("linear-exact: the wide classifier takes functions of up to 16 pieces, where the CPU has AVX-512", "[optics]") {
+  TransferFunction tf;
+  for (int k = 0; k < 20; ++k) {
+    tf.knots.push_back(k / 19.0);
+    tf.values.push_back({1, 1, 1, double(k % 3)});
+  }
+  REQUIRE_FALSE(LinearExactIntegrator(tf).wide_classifier());  // 21 pieces
+  tf.knots.resize(15);
+  tf.values.resize(15);
+  const bool wide = LinearExactIntegrator(tf).wide_classifier();  // 16 pieces
+#if defined(__x86_64__)
+  REQUIRE(wide == (__builtin_cpu_supports("avx512f") != 0));
+#else
+  REQUIRE_FALSE(wide);
+#endif
+  REQUIRE_FALSE(LinearExactIntegrator(tf, LinearExactIntegrator::Classifier::Scalar).wide_classifier());
 }
 
 TEST_CASE("an integrator without its own batch path is called segment by segment", "[optics]") {
-  require_batch_matches_integrate<ConstantIntegrator>();
+  require_batch_matches_integrate<ConstantIntegrator>([](const TransferFunction& tf) { return ConstantIntegrator(tf); });
 }
 
 TEST_CASE("radix sort by high word leaves keys in std::sort's order", "[sweep]") {

@@ -7,6 +7,7 @@
 #include "zsweep/optics/linear_piece_weights.hpp"
 #include "zsweep/optics/optical_model.hpp"
 #include "zsweep/optics/segment_batch.hpp"
+#include "zsweep/optics/tf_piece_columns.hpp"
 #include "zsweep/optics/tf_pieces.hpp"
 #include "zsweep/optics/transfer_function.hpp"
 
@@ -22,7 +23,12 @@ namespace zs {
 // when κ·ℓ overflows. Results saturate at the largest double (E·ℓ can overflow).
 class LinearExactIntegrator {
  public:
-  explicit LinearExactIntegrator(const TransferFunction& tf) : pieces_(tf) {}
+  // How integrate_batch() sorts segments into series lanes: eight at a time with AVX-512 where
+  // the CPU has it and the function has at most 16 pieces, else one by one. Either gives every
+  // segment integrate()'s bits; Scalar is there so that tests can compare the two.
+  enum class Classifier { Best, Scalar };
+
+  explicit LinearExactIntegrator(const TransferFunction& tf, Classifier classifier = Classifier::Best);
 
   // s0, s1: normalised scalars at the segment's front and back; length in world units.
   // Const, thread-safe, allocation-free.
@@ -32,9 +38,10 @@ class LinearExactIntegrator {
     });
   }
 
-  // integrate() of every segment of the batch, bit for bit: the one-piece thin segments (the
-  // common case on a fine mesh) one per SIMD lane, the rest one by one.
+  // integrate() of every segment of the batch, bit for bit: the one-piece thin and quarter
+  // segments (nearly all of them on a fine mesh) one per SIMD lane, the rest one by one.
   void integrate_batch(SegmentBatch& batch) const;
+  bool wide_classifier() const { return wide_; }
 
   // The stretch of piece p from u0 (front) to u1 (back), world length len.
   static SegmentLight piece(const TfPieces::Piece& p, double u0, double u1, double len) {
@@ -90,7 +97,12 @@ class LinearExactIntegrator {
   // σ > 1/4: linear_piece_weights_general, or the cut when σ > kMaxDepth.
   static SegmentLight deeper_piece(const Optical& front, const Optical& back, double len);
 
+  void integrate_batch_wide(SegmentBatch& batch) const;
+  void integrate_batch_scalar(SegmentBatch& batch) const;
+
   TfPieces pieces_;
+  TfPieceColumns columns_;
+  bool wide_;
 };
 
 }  // namespace zs

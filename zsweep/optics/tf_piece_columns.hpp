@@ -1,0 +1,43 @@
+// TfPieceColumns: the pieces of a small transfer function as columns of 16 doubles, so that a
+// SIMD lane finds its piece's fields with one register permute each instead of a memory
+// gather (AVX-512 holds a 16-entry double table in two registers).
+#pragma once
+
+#include <cstddef>
+
+#include "zsweep/optics/tf_pieces.hpp"
+
+namespace zs {
+
+struct TfPieceColumns {
+  static constexpr std::size_t kMaxPieces = 16;
+  std::size_t count = 0;  // 0: the function has more pieces than the columns hold
+  alignas(64) double s_lo[kMaxPieces], s_hi[kMaxPieces], origin[kMaxPieces], inv_width[kMaxPieces];
+  alignas(64) double lo_kappa[kMaxPieces], dkappa[kMaxPieces], empty[kMaxPieces];  // empty: 1 or 0
+  alignas(64) double lo_r[kMaxPieces], lo_g[kMaxPieces], lo_b[kMaxPieces];
+  alignas(64) double hi_r[kMaxPieces], hi_g[kMaxPieces], hi_b[kMaxPieces];
+
+  explicit TfPieceColumns(const TfPieces& pieces) {
+    if (pieces.size() > kMaxPieces) return;
+    count = pieces.size();
+    // Rows past the last piece repeat it; no lane ever selects them.
+    for (std::size_t k = 0; k < kMaxPieces; ++k) {
+      const TfPieces::Piece& p = pieces[k < count ? k : count - 1];
+      s_lo[k] = p.s_lo;
+      s_hi[k] = p.s_hi;
+      origin[k] = p.origin;
+      inv_width[k] = p.inv_width;
+      lo_kappa[k] = p.lo.kappa;
+      dkappa[k] = p.dkappa;
+      empty[k] = p.empty ? 1 : 0;
+      lo_r[k] = p.lo.r;
+      lo_g[k] = p.lo.g;
+      lo_b[k] = p.lo.b;
+      hi_r[k] = p.hi.r;
+      hi_g[k] = p.hi.g;
+      hi_b[k] = p.hi.b;
+    }
+  }
+};
+
+}  // namespace zs
