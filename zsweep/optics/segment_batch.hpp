@@ -21,12 +21,13 @@ struct SegmentBatch {
   alignas(64) float light[kCapacity][4];
 
   bool full() const { return size == kCapacity; }
-  void push(std::uint32_t pixel, double front, double back, double len) {
-    ray[size] = pixel;
-    s0[size] = front;
-    s1[size] = back;
-    length[size] = len;
-    ++size;
+  void push(std::uint32_t pixel, double front, double back, double len) { put(size++, pixel, front, back, len); }
+  // Segment k, for a caller that keeps the count itself and sets `size` after.
+  void put(int k, std::uint32_t pixel, double front, double back, double len) {
+    ray[k] = pixel;
+    s0[k] = front;
+    s1[k] = back;
+    length[k] = len;
   }
   void set(int i, const SegmentLight& s) {
     light[i][0] = static_cast<float>(s.r);

@@ -56,8 +56,8 @@ void rasterize_far_face_spans(const FarFaceEdges& e, const PixelRect& r, Span&& 
   }
 }
 
-// Calls span(y, x_begin, x_end) for every row of `clip` holding pixel centres the face covers:
-// a triangle's covered centres in one row are contiguous, so the row ends at its first miss.
+// Calls span(y, x_begin, x_end) for every row of `clip` holding pixel centres the face covers
+// (a triangle's covered centres in a row are contiguous: where the three edges' bounds meet).
 // `far`: the frame's FarFaces, needed for faces tagged kFarFace.
 template <class Span>
 inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span&& span, const FarFaces* far) {
@@ -82,21 +82,25 @@ inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span
     step_x[i] = -dy * kSubpixel;
     step_y[i] = dx * kSubpixel;
   }
+  // Pixel k of a row (from the rectangle's first column) is inside edge i while
+  // e + k·s ≥ 0, e the edge function at the row's first centre and s its step along x: a
+  // bound from below where s > 0, from above where s < 0. One small division per bound and
+  // row, exact, and cheaper than stepping pixel by pixel to the run's ends (two mispredicted
+  // branches a row).
+  const std::int64_t w = r.width();
   for (int y = r.y0; y < r.y1; ++y) {
-    std::int64_t e0 = row[0], e1 = row[1], e2 = row[2];
-    int x = r.x0;
-    for (; x < r.x1 && (e0 | e1 | e2) < 0; ++x) {
-      e0 += step_x[0];
-      e1 += step_x[1];
-      e2 += step_x[2];
+    std::int64_t lo = 0, hi = w;
+    for (int i = 0; i < 3; ++i) {
+      const std::int64_t e = row[i], s = step_x[i];
+      if (s > 0) {
+        if (e < 0) lo = std::max(lo, (-e + s - 1) / s);  // ⌈−e/s⌉
+      } else if (s < 0) {
+        hi = std::min(hi, e >= 0 ? e / -s + 1 : 0);  // ⌊e/|s|⌋ + 1
+      } else if (e < 0) {
+        hi = 0;  // an edge along x, with the whole row outside
+      }
     }
-    const int begin = x;
-    for (; x < r.x1 && (e0 | e1 | e2) >= 0; ++x) {
-      e0 += step_x[0];
-      e1 += step_x[1];
-      e2 += step_x[2];
-    }
-    if (x > begin) span(y, begin, x);
+    if (lo < hi) span(y, r.x0 + static_cast<int>(lo), r.x0 + static_cast<int>(hi));
     row[0] += step_y[0];
     row[1] += step_y[1];
     row[2] += step_y[2];

@@ -64,7 +64,8 @@ class TileSweeper {
     inside_.assign(n, 0);
     last_tag_.assign(n, kNoTag);
     length_.assign(n, 0);
-    touched_.clear();
+    touched_.resize(n);  // a pixel is queued at most once at a time
+    queued_pixels_ = 0;
     counts_ = {};
     list_bytes_ = 0;
 #ifdef ZS_COUNT_INVARIANTS
@@ -79,6 +80,9 @@ class TileSweeper {
     ++counts_.faces_projected;
     const std::uint32_t tag = face.tag;
     const FacePlanes<Orthographic> planes(face);
+    // The per-pixel arrays in registers for the face: the entries' stores may alias the
+    // vectors' members, which would otherwise be reloaded every pixel.
+    const Lists lists{block_.data(), length_.data(), capacity_.data(), light_.data()};
     rasterize_face_spans(
         face, rect_,
         [&](int y, int x0, int x1) {
@@ -91,7 +95,7 @@ class TileSweeper {
               fs.depth = near;
               ++counts_.entries_clamped;
             }
-            insert(p, fs, tag);
+            insert(lists, p, fs, tag);
           }
         },
         &far_faces_);
@@ -112,14 +116,14 @@ class TileSweeper {
     const float final_below = std::isinf(depth) ? depth : depth - kTieTolerance * std::fabs(depth);
     std::uint32_t peak = counts_.peak_list_length;
     std::size_t keep = 0;
-    for (std::size_t i = 0; i < touched_.size(); ++i) {
+    for (std::size_t i = 0; i < queued_pixels_; ++i) {
       const std::uint32_t p = touched_[i];
       peak = std::max(peak, length_[p]);
       composite_pixel(p, final_below);
       if (length_[p] >= 2) touched_[keep++] = p;
     }
     counts_.peak_list_length = peak;
-    touched_.resize(keep);
+    queued_pixels_ = keep;
     flush_segments();  // before any insert reads a pixel's transmittance
   }
 
@@ -151,9 +155,16 @@ class TileSweeper {
   SweepCounts& counts() { return counts_; }
 
  private:
-  void insert(std::size_t p, const FaceSample& fs, std::uint32_t tag) {
+  struct Lists {
+    PixelEntry* const* block;
+    std::uint32_t* length;
+    const std::uint32_t* capacity;
+    const float* light;
+  };
+
+  void insert(const Lists& l, std::size_t p, const FaceSample& fs, std::uint32_t tag) {
     // Everything behind a terminated pixel's composited part would be discarded anyway.
-    if (light_[p * 4 + 3] <= opaque_below_) [[unlikely]] {
+    if (l.light[p * 4 + 3] <= opaque_below_) [[unlikely]] {
       ++counts_.entries_terminated;
       --counts_.entries_inserted;
       return;
@@ -161,9 +172,9 @@ class TileSweeper {
 #ifdef ZS_COUNT_INVARIANTS
     assert(!(fs.depth < front_) && "an entry landed before the last compositing front");
 #endif
-    const std::uint32_t n = length_[p];
-    if (n == capacity_[p]) [[unlikely]] grow(p);
-    PixelEntry* e = block_[p];
+    const std::uint32_t n = l.length[p];
+    if (n == l.capacity[p]) [[unlikely]] grow(p);
+    PixelEntry* e = l.block[p];
     std::uint32_t at = n;
     if (n > 0 && entry_before(fs.depth, tag, e[n - 1].depth, e[n - 1].tag)) [[unlikely]] {
       do {
@@ -172,10 +183,10 @@ class TileSweeper {
       } while (at > 0 && entry_before(fs.depth, tag, e[at - 1].depth, e[at - 1].tag));
     }
     e[at] = {fs.depth, fs.scalar, tag};
-    length_[p] = n + 1;
+    l.length[p] = n + 1;
     // A pixel is queued from its second entry on; compositing dequeues it below two, so the
     // step to two is the only one that can find it unqueued.
-    if (n + 1 == 2) touched_.push_back(static_cast<std::uint32_t>(p));
+    if (n + 1 == 2) touched_[queued_pixels_++] = static_cast<std::uint32_t>(p);
   }
 
   // A full block is replaced by one twice its size.
@@ -208,6 +219,9 @@ class TileSweeper {
     // The pixel's state in registers for the walk; order_cluster reads it from the arrays.
     int inside = inside_[p];
     std::uint32_t last_tag = last_tag_[p], i = 0;
+    // The batch's size in a register: the batch's stores may alias it.
+    int queued = segments_.size;
+    bool live = light[3] > opaque_below_;  // changes only when a flush composites
     for (; i + 1 < n; ++i) {
       if (!(e[i + 1].depth < final_below)) break;
       if (i + 2 < n && near_tie(e[i + 1].depth, e[i + 2].depth)) [[unlikely]] {
@@ -219,13 +233,19 @@ class TileSweeper {
       const PixelEntry& back = e[i + 1];
       const std::uint32_t tag = node.tag;
       inside += int((tag & kBoundaryEnter) != 0) - int((tag & kBoundaryExit) != 0);
-      if (inside > 0 && light[3] > opaque_below_) {
+      if (inside > 0 && live) {
         const double len = std::max(0.0, double(back.depth) - double(node.depth)) * length_scale;
-        segments_.push(static_cast<std::uint32_t>(p), node.scalar, back.scalar, len);
-        if (segments_.full()) flush_segments();
+        segments_.put(queued++, static_cast<std::uint32_t>(p), node.scalar, back.scalar, len);
+        if (queued == SegmentBatch::kCapacity) {
+          segments_.size = queued;
+          flush_segments();
+          queued = 0;
+          live = light[3] > opaque_below_;
+        }
       }
       last_tag = tag;
     }
+    segments_.size = queued;
     inside_[p] = static_cast<std::int16_t>(inside);
     last_tag_[p] = last_tag;
     // What is left (a few entries) moves to the front of the block.
@@ -239,8 +259,14 @@ class TileSweeper {
   // segment was queued takes nothing more, as if the segment had not been queued.
   void flush_segments() {
     integrate_batch(integrator_, segments_);
-    for (int i = 0; i < segments_.size; ++i)
-      counts_.segments_integrated += composite_segment(&light_[std::size_t(segments_.ray[i]) * 4], segments_.light[i]);
+    // Size, count and pixel base in locals: the vector stores may alias anything, and would
+    // otherwise reload them every segment.
+    const int size = segments_.size;
+    float* const light = light_.data();
+    std::uint64_t integrated = 0;
+    for (int i = 0; i < size; ++i)
+      integrated += composite_segment(light + std::size_t(segments_.ray[i]) * 4, segments_.light[i]);
+    counts_.segments_integrated += integrated;
     segments_.size = 0;
   }
 
@@ -333,6 +359,7 @@ class TileSweeper {
   std::vector<std::uint32_t> last_tag_;  // tag of the last composited entry (kNoTag: none)
   std::vector<std::uint32_t> length_;
   std::vector<std::uint32_t> touched_;  // pixels holding ≥ 2 entries, in first-touch order
+  std::size_t queued_pixels_ = 0;       // how many of touched_ are in use
   SegmentBatch segments_;                // final segments not yet integrated
   SweepCounts counts_;
   std::uint64_t peak_live_ = 0;
