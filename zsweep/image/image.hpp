@@ -6,14 +6,25 @@
 #include <cstdint>
 #include <vector>
 
+#include "zsweep/core/big_vector.hpp"
+
 namespace zs {
 
 struct Image {
   int width = 0, height = 0;
-  std::vector<float> rgba;  // 4 floats per pixel
+  BigVector<float> rgba;  // 4 floats per pixel
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0.0f) {}
+  // Not zeroed, for a caller that writes every pixel: a renderer's frame, whose 16 MB at 1024²
+  // cost ~20 ms of zeroing and first-touch faults on one thread (a fifth of SPX's frame).
+  static Image for_overwrite(int w, int h) {
+    Image image;
+    image.width = w;
+    image.height = h;
+    image.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+    return image;
+  }
   float* pixel(int x, int y) { return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4; }
   const float* pixel(int x, int y) const { return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4; }
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * height; }

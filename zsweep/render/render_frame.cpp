@@ -287,7 +287,11 @@ Frame render_frame_in_arena(const Scene& scene, const MeshTopology& topo, const 
                             const RenderOptions& options, const FaceOctree* octree) {
   const auto t0 = Clock::now();
   Frame frame;
-  frame.image = Image(camera.width(), camera.height());
+  frame.image = Image::for_overwrite(camera.width(), camera.height());  // the tiles cover the screen
+#ifdef ZS_COUNT_INVARIANTS
+  // A pixel no tile wrote stays NaN, which every image check in the tests rejects.
+  std::fill(frame.image.rgba.begin(), frame.image.rgba.end(), std::numeric_limits<float>::quiet_NaN());
+#endif
   const ViewSetup view = make_view_setup(scene, topo, camera);
   frame.stats.setup_s = seconds_between(t0, Clock::now());
   frame.stats.empty_faces = view.empty_faces;
