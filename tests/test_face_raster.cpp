@@ -64,10 +64,13 @@ TEST_CASE("span rasteriser: exactly the centres the edge functions cover, random
   const std::int32_t S = static_cast<std::int32_t>(kSubpixel);
   std::uniform_int_distribution<std::int32_t> coord(-4 * S, 40 * S), small(0, 3 * S);
   std::uniform_int_distribution<int> corner(-2, 30), extent(1, 20);
+  // Vertices out to the guard band (±2^21 pixels), where edge functions reach ~2^61.
+  std::uniform_int_distribution<std::int32_t> far(-(1 << 29), 1 << 29);
   std::uint64_t covered = 0;
-  for (int k = 0; k < 4000; ++k) {
+  for (int k = 0; k < 5000; ++k) {
     FaceSetup f;
-    switch (k % 4) {
+    switch (k % 5) {
+      case 4: f = face(far(rng), far(rng), far(rng), far(rng), coord(rng), coord(rng)); break;
       case 0: f = face(coord(rng), coord(rng), coord(rng), coord(rng), coord(rng), coord(rng)); break;
       case 1: {  // sub-pixel to few-pixel triangles, the fine-mesh case
         const std::int32_t x = coord(rng), y = coord(rng);
@@ -93,7 +96,7 @@ TEST_CASE("span rasteriser: exactly the centres the edge functions cover, random
     for (int y = clip.y0; y < clip.y1; ++y)
       for (int x = clip.x0; x < clip.x1; ++x) covered += covered_by_definition(f, x, y);
   }
-  REQUIRE(covered > 10000);  // the clips did meet the triangles (17,820 with this seed)
+  REQUIRE(covered > 10000);  // the clips did meet the triangles
 }
 
 TEST_CASE("span rasteriser: faces sharing an edge cover each centre of their union once", "[raster]") {

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cstring>
 #include <map>
 #include <random>
@@ -98,6 +100,43 @@ TEST_CASE("linear-exact: the wide classifier takes functions of up to 16 pieces,
   REQUIRE_FALSE(wide);
 #endif
   REQUIRE_FALSE(LinearExactIntegrator(tf, LinearExactIntegrator::Classifier::Scalar).wide_classifier());
+}
+
+TEST_CASE("linear-exact: edge segments and unordered knots give integrate()'s bits on both classifiers", "[optics]") {
+  using Classifier = LinearExactIntegrator::Classifier;
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  TransferFunction ordered{{0.1, 0.3, 0.6, 0.9}, {{1, 0, 2, 1}, {0, 1, 0, 3}, {1, 1, 0, 0.5}, {0, 2, 1, 40}}};
+  // Knots check() rejects but the integrators take as given: counting knots at or below s is
+  // not find() there, so the wide classifier must stand aside.
+  TransferFunction nan_knot{{0.1, nan, 0.3, 0.6, 0.9}, {{1, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {1, 0, 0, 1}, {0, 0, 0, 1}}};
+  TransferFunction unordered{{0.1, 0.7, 0.3, 0.9}, {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}}};
+  REQUIRE_FALSE(LinearExactIntegrator(nan_knot).wide_classifier());
+  REQUIRE_FALSE(LinearExactIntegrator(unordered).wide_classifier());
+  // Zero, negative, NaN and huge lengths; scalars on knots, outside [0, 1], ±∞ and NaN; −0.
+  const std::vector<std::array<double, 3>> edge = {
+      {0.5, 0.5, 0.0},  {0.5, 0.5, -0.0}, {0.4, 0.5, -1.0}, {0.4, 0.5, nan},   {0.4, 0.5, 1e300},
+      {0.3, 0.3, 0.01}, {0.6, 0.3, 0.01}, {0.7, 0.5, 0.01}, {-0.0, 0.0, 0.02}, {-0.5, 1.5, 0.01},
+      {-inf, 0.2, 0.01}, {0.2, inf, 0.01}, {nan, 0.5, 0.01}, {0.5, nan, 0.01}, {1.0, 1.0, 0.01},
+      {0.9, 0.9, 1e-300}, {0.15, 0.16, 1e-3}, {0.15, 0.16, 0.3}, {0.15, 0.16, 30.0}, {0.95, 2.0, 0.5}};
+  for (const TransferFunction* tf : {&ordered, &nan_knot, &unordered})
+    for (const Classifier classifier : {Classifier::Best, Classifier::Scalar}) {
+      const LinearExactIntegrator integrator(*tf, classifier);
+      SegmentBatch batch;
+      // Twice over, so that the second copy straddles the eight-lane blocks differently.
+      for (int round = 0; round < 2; ++round)
+        for (const auto& e : edge) batch.push(static_cast<std::uint32_t>(batch.size), e[0], e[1], e[2]);
+      batch.push(0, 0.4, 0.5, 0.01);  // 41 segments: a partial last block
+      integrate_batch(integrator, batch);
+      for (int i = 0; i < batch.size; ++i) {
+        const SegmentLight want = integrator.integrate(batch.s0[i], batch.s1[i], batch.length[i]);
+        INFO("segment s0 " << batch.s0[i] << " s1 " << batch.s1[i] << " length " << batch.length[i] << " wide "
+                           << integrator.wide_classifier());
+        REQUIRE(same_bits(batch.light[i][0], static_cast<float>(want.r)));
+        REQUIRE(same_bits(batch.light[i][1], static_cast<float>(want.g)));
+        REQUIRE(same_bits(batch.light[i][2], static_cast<float>(want.b)));
+        REQUIRE(same_bits(batch.light[i][3], static_cast<float>(want.transmittance)));
+      }
+    }
 }
 
 TEST_CASE("an integrator without its own batch path is called segment by segment", "[optics]") {

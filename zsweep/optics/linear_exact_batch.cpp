@@ -93,7 +93,7 @@ bool cpu_has_avx512f() { return __builtin_cpu_supports("avx512f"); }
 
 // Lane k gets entry p[k] of a 16-entry column.
 __attribute__((target("avx512f"))) inline __m512d piece_field(const double* column, __m512i p) {
-  return _mm512_permutex2var_pd(_mm512_load_pd(column), p, _mm512_load_pd(column + 8));
+  return _mm512_permutex2var_pd(_mm512_loadu_pd(column), p, _mm512_loadu_pd(column + 8));
 }
 
 // The scalar classifier's decisions for eight segments at a time, in registers: every lane of
@@ -112,39 +112,39 @@ __attribute__((target("avx512f"))) void classify_wide(const TfPieceColumns& t, c
   for (int i = 0; i < b.size; i += 8) {
     const int left = b.size - i;
     const __mmask8 live = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1);
-    const __m512d s0 = _mm512_maskz_load_pd(live, b.s0 + i);
-    const __m512d s1 = _mm512_maskz_load_pd(live, b.s1 + i);
-    const __m512d len = _mm512_maskz_load_pd(live, b.length + i);
+    const __m512d s0 = _mm512_maskz_loadu_pd(live, b.s0 + i);
+    const __m512d s1 = _mm512_maskz_loadu_pd(live, b.s1 + i);
+    const __m512d len = _mm512_maskz_loadu_pd(live, b.length + i);
     __m512i p = _mm512_setzero_si512();
     for (std::size_t k = 1; k < t.count; ++k)
       p = _mm512_mask_add_epi64(p, _mm512_cmp_pd_mask(s0, _mm512_set1_pd(t.s_lo[k]), _CMP_GE_OQ), p, one);
-    const auto column = [p](const double* c) __attribute__((target("avx512f"))) { return piece_field(c, p); };
     // The scalar path's operations, in its order: u = min((s − origin)·inv_width, 1) (minpd
-    // returns its second operand for NaN, as u < 1 ? u : 1 does), κ = lo.κ + dκ·u.
-    const __m512d origin = column(t.origin), inv_width = column(t.inv_width);
-    const __m512d lo_kappa = column(t.lo_kappa), dkappa = column(t.dkappa);
+    // returns its second operand for NaN, as u < 1 ? u : 1 does; the maskz form only because
+    // GCC 12 warns of an uninitialised operand in the plain one), κ = lo.κ + dκ·u.
+    const __m512d origin = piece_field(t.origin, p), inv_width = piece_field(t.inv_width, p);
+    const __m512d lo_kappa = piece_field(t.lo_kappa, p), dkappa = piece_field(t.dkappa, p);
     const __m512d u0 = _mm512_maskz_min_pd(0xff, _mm512_mul_pd(_mm512_sub_pd(s0, origin), inv_width), unit);
     const __m512d u1 = _mm512_maskz_min_pd(0xff, _mm512_mul_pd(_mm512_sub_pd(s1, origin), inv_width), unit);
     const __m512d x = _mm512_mul_pd(_mm512_add_pd(lo_kappa, _mm512_mul_pd(dkappa, u0)), len);
     const __m512d y = _mm512_mul_pd(_mm512_add_pd(lo_kappa, _mm512_mul_pd(dkappa, u1)), len);
     const __m512d sum = _mm512_add_pd(x, y);
     __mmask8 one_piece = _mm512_mask_cmp_pd_mask(live, len, zero, _CMP_GT_OQ);
-    one_piece = _mm512_mask_cmp_pd_mask(one_piece, s1, column(t.s_lo), _CMP_GE_OQ);
-    one_piece = _mm512_mask_cmp_pd_mask(one_piece, s1, column(t.s_hi), _CMP_LT_OQ);
-    one_piece = _mm512_mask_cmp_pd_mask(one_piece, column(t.empty), zero, _CMP_EQ_OQ);
+    one_piece = _mm512_mask_cmp_pd_mask(one_piece, s1, piece_field(t.s_lo, p), _CMP_GE_OQ);
+    one_piece = _mm512_mask_cmp_pd_mask(one_piece, s1, piece_field(t.s_hi, p), _CMP_LT_OQ);
+    one_piece = _mm512_mask_cmp_pd_mask(one_piece, piece_field(t.empty, p), zero, _CMP_EQ_OQ);
     const __mmask8 is_thin = _mm512_mask_cmp_pd_mask(one_piece, sum, thin_max, _CMP_LE_OQ);
     const __mmask8 is_quarter = _mm512_mask_cmp_pd_mask(one_piece & ~is_thin, sum, quarter_max, _CMP_LE_OQ);
-    _mm512_store_pd(all.u0 + i, u0);
-    _mm512_store_pd(all.u1 + i, u1);
-    _mm512_store_pd(all.len + i, len);
-    _mm512_store_pd(all.x + i, x);
-    _mm512_store_pd(all.y + i, y);
-    _mm512_store_pd(all.lo_r + i, column(t.lo_r));
-    _mm512_store_pd(all.lo_g + i, column(t.lo_g));
-    _mm512_store_pd(all.lo_b + i, column(t.lo_b));
-    _mm512_store_pd(all.hi_r + i, column(t.hi_r));
-    _mm512_store_pd(all.hi_g + i, column(t.hi_g));
-    _mm512_store_pd(all.hi_b + i, column(t.hi_b));
+    _mm512_storeu_pd(all.u0 + i, u0);
+    _mm512_storeu_pd(all.u1 + i, u1);
+    _mm512_storeu_pd(all.len + i, len);
+    _mm512_storeu_pd(all.x + i, x);
+    _mm512_storeu_pd(all.y + i, y);
+    _mm512_storeu_pd(all.lo_r + i, piece_field(t.lo_r, p));
+    _mm512_storeu_pd(all.lo_g + i, piece_field(t.lo_g, p));
+    _mm512_storeu_pd(all.lo_b + i, piece_field(t.lo_b, p));
+    _mm512_storeu_pd(all.hi_r + i, piece_field(t.hi_r, p));
+    _mm512_storeu_pd(all.hi_g + i, piece_field(t.hi_g, p));
+    _mm512_storeu_pd(all.hi_b + i, piece_field(t.hi_b, p));
     thin |= std::uint64_t(is_thin) << i;
     quarter |= std::uint64_t(is_quarter) << i;
   }

@@ -11,14 +11,20 @@ namespace zs {
 
 struct TfPieceColumns {
   static constexpr std::size_t kMaxPieces = 16;
-  std::size_t count = 0;  // 0: the function has more pieces than the columns hold
-  alignas(64) double s_lo[kMaxPieces], s_hi[kMaxPieces], origin[kMaxPieces], inv_width[kMaxPieces];
-  alignas(64) double lo_kappa[kMaxPieces], dkappa[kMaxPieces], empty[kMaxPieces];  // empty: 1 or 0
-  alignas(64) double lo_r[kMaxPieces], lo_g[kMaxPieces], lo_b[kMaxPieces];
-  alignas(64) double hi_r[kMaxPieces], hi_g[kMaxPieces], hi_b[kMaxPieces];
+  // 0: not usable, because the function has more pieces than the columns hold, or knots that
+  // are NaN or out of order (which TransferFunction::check() rejects, but the integrators
+  // take as given): only for ordered knots is "the number of knots at or below s" the piece
+  // that TfPieces::find(s) returns.
+  std::size_t count = 0;
+  alignas(64) double s_lo[kMaxPieces] = {}, s_hi[kMaxPieces] = {}, origin[kMaxPieces] = {}, inv_width[kMaxPieces] = {};
+  alignas(64) double lo_kappa[kMaxPieces] = {}, dkappa[kMaxPieces] = {}, empty[kMaxPieces] = {};  // empty: 1 or 0
+  alignas(64) double lo_r[kMaxPieces] = {}, lo_g[kMaxPieces] = {}, lo_b[kMaxPieces] = {};
+  alignas(64) double hi_r[kMaxPieces] = {}, hi_g[kMaxPieces] = {}, hi_b[kMaxPieces] = {};
 
   explicit TfPieceColumns(const TfPieces& pieces) {
     if (pieces.size() > kMaxPieces) return;
+    for (std::size_t k = 1; k < pieces.size(); ++k)
+      if (!(pieces[k - 1].s_lo <= pieces[k].s_lo)) return;  // NaN fails too
     count = pieces.size();
     // Rows past the last piece repeat it; no lane ever selects them.
     for (std::size_t k = 0; k < kMaxPieces; ++k) {

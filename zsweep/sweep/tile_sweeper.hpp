@@ -186,7 +186,10 @@ class TileSweeper {
     l.length[p] = n + 1;
     // A pixel is queued from its second entry on; compositing dequeues it below two, so the
     // step to two is the only one that can find it unqueued.
-    if (n + 1 == 2) touched_[queued_pixels_++] = static_cast<std::uint32_t>(p);
+    if (n + 1 == 2) {
+      assert(queued_pixels_ < touched_.size());
+      touched_[queued_pixels_++] = static_cast<std::uint32_t>(p);
+    }
   }
 
   // A full block is replaced by one twice its size.
