@@ -97,18 +97,18 @@ __attribute__((target("avx512f"))) inline __m512d piece_field(const double* colu
 }
 
 // The scalar classifier's decisions for eight segments at a time, in registers: every lane of
-// the batch gets its series inputs in batch order (whatever its class), and the lanes that the
-// thin and the quarter series cover are returned as bit masks. The piece is found by counting
+// the batch gets its series inputs in batch order (whatever its class), and its class is
+// returned as a bit in one of three masks: thin series, quarter series, other. The piece is found by counting
 // the knots at or below s0, which is find()'s answer by its definition (the last piece whose
 // lower knot is ≤ s; NaN: piece 0); its fields come from the columns by register permutes.
 __attribute__((target("avx512f"))) void classify_wide(const TfPieceColumns& t, const SegmentBatch& b,
                                                         SeriesLanes& all, std::uint64_t& thin_bits,
-                                                        std::uint64_t& quarter_bits) {
+                                                        std::uint64_t& quarter_bits, std::uint64_t& other_bits) {
   const __m512i one = _mm512_set1_epi64(1);
   const __m512d unit = _mm512_set1_pd(1.0), zero = _mm512_setzero_pd();
   const __m512d thin_max = _mm512_set1_pd(LinearExactIntegrator::kThin);
   const __m512d quarter_max = _mm512_set1_pd(LinearExactIntegrator::kQuarter);
-  std::uint64_t thin = 0, quarter = 0;
+  std::uint64_t thin = 0, quarter = 0, other = 0;
   for (int i = 0; i < b.size; i += 8) {
     const int left = b.size - i;
     const __mmask8 live = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1);
@@ -147,10 +147,12 @@ __attribute__((target("avx512f"))) void classify_wide(const TfPieceColumns& t, c
     _mm512_storeu_pd(all.hi_b + i, piece_field(t.hi_b, p));
     thin |= std::uint64_t(is_thin) << i;
     quarter |= std::uint64_t(is_quarter) << i;
+    other |= std::uint64_t(live & ~is_thin & ~is_quarter) << i;
   }
   all.size = b.size;
   thin_bits = thin;
   quarter_bits = quarter;
+  other_bits = other;
 }
 
 // The lanes' results in batch order, as the float quads compositing takes.
@@ -176,8 +178,8 @@ void LinearExactIntegrator::integrate_batch(SegmentBatch& batch) const {
 void LinearExactIntegrator::integrate_batch_wide(SegmentBatch& batch) const {
 #if defined(__x86_64__)
   SeriesLanes all, quarter;
-  std::uint64_t thin_bits, quarter_bits;
-  classify_wide(columns_, batch, all, thin_bits, quarter_bits);
+  std::uint64_t thin_bits, quarter_bits, other_bits;
+  classify_wide(columns_, batch, all, thin_bits, quarter_bits, other_bits);
   integrate_thin_lanes(all);
   store_in_order(all, batch);
   int quarters = 0;
@@ -185,8 +187,7 @@ void LinearExactIntegrator::integrate_batch_wide(SegmentBatch& batch) const {
   quarter.size = quarters;
   integrate_quarter_lanes(quarter);
   quarter.scatter(batch);
-  const std::uint64_t live = batch.size == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << batch.size) - 1;
-  for (std::uint64_t m = live & ~thin_bits & ~quarter_bits; m; m &= m - 1) {
+  for (std::uint64_t m = other_bits; m; m &= m - 1) {
     const int i = std::countr_zero(m);
     batch.set(i, integrate(batch.s0[i], batch.s1[i], batch.length[i]));
   }
