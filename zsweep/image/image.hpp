@@ -17,7 +17,7 @@ struct Image {
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0.0f) {}
   // Not zeroed, for a caller that writes every pixel: a renderer's frame, whose 16 MB at 1024²
-  // cost ~20 ms of zeroing and first-touch faults on one thread (a fifth of SPX's frame).
+  // cost ~45 ms of zeroing and first-touch faults on one thread (SPX's set-up: 0.047 → 0.002 s).
   static Image for_overwrite(int w, int h) {
     Image image;
     image.width = w;
