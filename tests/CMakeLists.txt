@@ -1,6 +1,6 @@
 # One Catch2 binary; every TEST_CASE becomes a ctest test. Tests tagged [slow] get the ctest
-# label "slow" and are left out of the default presets and of .ci/run. Hidden tests ([.], the
-# known renderer bugs tagged [bug]) are not registered: run them by hand, zsweep_tests "[bug]".
+# label "slow" and are left out of the default presets and of .ci/run. Hidden tests ([.]) are
+# not registered: run them by hand (a known renderer bug is kept as one, tagged [bug]).
 # (Catch2 v2 lets a spec of exclusions alone match hidden tests, hence the explicit ~[.].)
 file(GLOB ZS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(zsweep_tests ${ZS_TEST_SOURCES})

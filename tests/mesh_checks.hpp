@@ -109,26 +109,18 @@ inline void check_topology_invariants(const TetMesh& mesh, const MeshTopology& t
     }
   CHECK(cell_faces_match);
 
-  REQUIRE(topo.vertex_faces.rows() == mesh.vertex_count());
   REQUIRE(topo.vertex_cells.rows() == mesh.vertex_count());
   if (!brute_force) return;
-  bool vf_ok = true, vc_ok = true;
+  bool vc_ok = true;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    std::vector<std::uint32_t> faces, cells;
-    for (std::size_t f = 0; f < nf; ++f) {
-      const auto& fv = topo.faces[f];
-      if (std::find(fv.begin(), fv.end(), v) != fv.end()) faces.push_back(static_cast<std::uint32_t>(f));
-    }
+    std::vector<std::uint32_t> cells;
     for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
       const Tet& t = mesh.tets[c];
       if (std::find(t.begin(), t.end(), v) != t.end()) cells.push_back(static_cast<std::uint32_t>(c));
     }
-    const auto rf = topo.vertex_faces.row(v);
     const auto rc = topo.vertex_cells.row(v);
-    vf_ok &= std::vector<std::uint32_t>(rf.begin(), rf.end()) == faces;
     vc_ok &= std::vector<std::uint32_t>(rc.begin(), rc.end()) == cells;
   }
-  CHECK(vf_ok);
   CHECK(vc_ok);
 }
 

@@ -64,7 +64,7 @@ TEST_CASE("span rasteriser: exactly the centres the edge functions cover, random
   const std::int32_t S = static_cast<std::int32_t>(kSubpixel);
   std::uniform_int_distribution<std::int32_t> coord(-4 * S, 40 * S), small(0, 3 * S);
   std::uniform_int_distribution<int> corner(-2, 30), extent(1, 20);
-  // Vertices out to the guard band (±2^21 pixels), where edge functions reach ~2^61.
+  // Vertices out to the guard band (±2^13 pixels), where edge functions reach ~2^61.
   std::uniform_int_distribution<std::int32_t> far(-(1 << 29), 1 << 29);
   std::uint64_t covered = 0;
   for (int k = 0; k < 5000; ++k) {

@@ -254,8 +254,8 @@ TEST_CASE("hard case: a non-convex mesh with a tunnel, a notch and two disjoint 
 // oblique 3.2e-3; slivers delta 1e-5 oblique 2.6e-4, 1e-9 up to 1.3e-2; boundary flat cells
 // 1.3e-2; crossing seam 4.9e-3.
 //
-// The oblique slab views cannot be snapped to the sweep's sub-pixel grid (1/512 pixel is
-// ~1e-4 world units here, more than the slivers, so snapping inverts cells), so they compare
+// The oblique slab views cannot be snapped to the sweep's sub-pixel grid (half a step, 1/131072
+// pixel, is ~4e-7 world units here, more than the thinnest sliver, so snapping inverts cells), so they compare
 // the mesh as given: at a pixel centre within a snap step of a silhouette vertex the sweep
 // crosses faces the true ray misses, and takes the nearest depth of such a cluster as the
 // cell boundary; a length error up to ~3e-5 at this zoom (measured 1.7e-5).

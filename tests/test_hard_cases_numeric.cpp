@@ -194,7 +194,7 @@ TEST_CASE("hard case: inconsistent cell orientation", "[hard][sweep]") {
   }
 }
 
-// A face with a vertex beyond the guard band (±2^21 pixels) is covered from exact 128-bit edge
+// A face with a vertex beyond the guard band (±2^13 pixels) is covered from exact 128-bit edge
 // functions (FarFaceEdges). Clamping its vertices to the band instead moved its edges across
 // the screen: single_tet(), 64x64, rot_y 30, rot_x 20, zoom 1e6 (vertices ~2.5e7 px out) was
 // off by 0.316 (pixel (0,0) alpha 0.789 vs 0.643). Zoom 1e9 puts vertices ~2^35 px out.

@@ -145,15 +145,18 @@ TEST_CASE("SPX as bricks matches the reference within 1/255", "[decompose]") {
     }
 }
 
-// Known: at 48^2 one pixel (19,30) of brick 1 (P = 2, 4, 8; perspective) is off by 0.011. The
-// clipped mesh is exact there (its chord lengths sum to the uncut ones) and the reference
-// renderer of the brick alone agrees with the whole mesh; the tiled sweep of the brick does
-// not: a small clipped boundary face of a hole's wall near the cut plane decides the pixel at
-// 8 sub-pixel bits of snapping, which the whole mesh's larger face does not (docs/NOTES.md).
-TEST_CASE("SPX bricks at 48^2 in perspective: one pixel over 1/255", "[.][bug][decompose]") {
+// At 8 sub-pixel bits pixel (19,30) of brick 1 (P = 2, 4, 8; perspective) was off by 0.011: a
+// small clipped boundary face of a hole's wall near the cut plane, seen nearly edge-on, is a
+// sliver whose exact projection holds that centre while its snapped one did not. The clipped
+// mesh was exact there (its chord lengths sum to the uncut ones) and the reference renderer of
+// the brick alone agreed with the whole mesh.
+TEST_CASE("SPX bricks at 48^2 in perspective: a clipped sliver decides its pixel as the reference does", "[decompose]") {
   const Dataset spx = load_dataset("spx");
   const Scene scene = make_scene(spx.mesh, builtin_transfer_function("default"), LengthUnit::Diagonal);
-  REQUIRE(brick_error(scene, view(scene, 48, Projection::Perspective, 30, 20), 2) <= 1.0 / 255);
+  for (int p : {2, 4, 8}) {
+    INFO("P " << p);
+    REQUIRE(brick_error(scene, view(scene, 48, Projection::Perspective, 30, 20), p) <= 1.0 / 255);
+  }
 }
 
 TEST_CASE("Blunt Fin and Post as bricks match the reference within 1/255", "[decompose][slow]") {

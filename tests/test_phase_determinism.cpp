@@ -74,8 +74,7 @@ TEST_CASE("the set-up phases give identical arrays on every worker count", "[ren
     REQUIRE(same_bytes(p.topo.faces, one.topo.faces));
     REQUIRE(same_bytes(p.topo.face_cells, one.topo.face_cells));
     REQUIRE(same_bytes(p.topo.cell_faces, one.topo.cell_faces));
-    REQUIRE(p.topo.vertex_faces.offsets == one.topo.vertex_faces.offsets);
-    REQUIRE(p.topo.vertex_faces.items == one.topo.vertex_faces.items);
+    REQUIRE(p.topo.vertex_cells.offsets == one.topo.vertex_cells.offsets);
     REQUIRE(p.topo.vertex_cells.items == one.topo.vertex_cells.items);
     REQUIRE(p.topo.cell_orientation == one.topo.cell_orientation);
     REQUIRE(p.octree.leaf_faces.offsets == one.octree.leaf_faces.offsets);

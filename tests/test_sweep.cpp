@@ -148,18 +148,24 @@ TEST_CASE("compositing triggers change memory and passes, never the image", "[sw
 TEST_CASE("entries never land before the sweep front: tilings agree bitwise on a dense jittered mesh", "[sweep]") {
   // Plane extrapolation at snapped pixel centres can put an entry slightly nearer than its
   // face's nearest vertex; unless clamped, a compositing pass may already have passed it,
-  // and the result would depend on where the tile boundaries fall.
+  // and the result would depend on where the tile boundaries fall. With every vertex moved
+  // onto a pixel centre, a face's planes are evaluated in float exactly at its vertices, where
+  // rounding puts some entries an ulp before the nearest one.
   GridFieldSpec g;
   g.nx = g.ny = g.nz = 14;
-  g.jitter = 0.2;  // the registry's gaussians:14, where this view clamps an entry
-  const TetMesh mesh = generate_grid_field(g);
-  const MeshTopology topo = build_topology(mesh);
-  const Scene scene = make_scene(mesh, builtin_transfer_function("default"), LengthUnit::Diagonal);
+  g.jitter = 0.2;
+  TetMesh mesh = generate_grid_field(g);
   CameraSpec spec;
   spec.width = spec.height = 300;
   spec.rot_y_deg = 31;
   spec.rot_x_deg = 17;
-  const Camera camera(spec, scene.bounds);
+  const Camera camera(spec, make_scene(mesh, builtin_transfer_function("default"), LengthUnit::Diagonal).bounds);
+  for (Vec3& p : mesh.points) {
+    const Vec3 s = camera.to_screen(p);
+    p = camera.from_screen({std::floor(s.x) + 0.5, std::floor(s.y) + 0.5, s.z});
+  }
+  const MeshTopology topo = build_topology(mesh);
+  const Scene scene = make_scene(mesh, builtin_transfer_function("default"), LengthUnit::Diagonal);
   RenderOptions base;
   base.algorithm = Algorithm::Original;
   const std::uint64_t want = image_hash(render_frame(scene, topo, camera, base).image);
@@ -219,5 +225,25 @@ TEST_CASE("early ray termination changes the image by at most epsilon and stays 
     REQUIRE(compare_images(f.image, exact.image).max_abs > 0);
     if (hash == 0) hash = image_hash(f.image);
     REQUIRE(image_hash(f.image) == hash);
+  }
+}
+
+TEST_CASE("Post at 1024^2: boundary faces seen edge-on match the reference within 1/255", "[sweep][slow]") {
+  // Post's outer walls are planes of the grid: the default view sees some exactly edge-on and
+  // 0.01 degrees off it nearly so, where a face's depth changes by many pixels across a snap
+  // step. At 8 sub-pixel bits coverage taken from the snapped triangle put 4 pixels 0.504 off
+  // the reference in the default view and 23 pixels up to 0.026 off at 0.01 degrees.
+  const Dataset post = load_dataset("post");
+  const MeshTopology topo = build_topology(post.mesh);
+  const Scene scene = make_scene(post.mesh, builtin_transfer_function("default"), LengthUnit::Diagonal);
+  for (double rot_y : {0.0, 0.01}) {
+    CameraSpec spec;
+    spec.width = spec.height = 1024;
+    spec.rot_y_deg = rot_y;
+    const Camera camera(spec, scene.bounds);
+    const ImageDiff d = compare_images(render_frame(scene, topo, camera, tiled("16x16", SchedulerKind::Dynamic, 2)).image,
+                                       render_reference(scene, camera));
+    INFO("rot_y " << rot_y << " max_abs " << d.max_abs << " pixels over 1/255 " << d.pixels_over_1_255);
+    REQUIRE(d.max_abs <= 1.0 / 255);
   }
 }

@@ -53,7 +53,6 @@ nlohmann::json memory_json(const TetMesh& mesh, const MeshTopology& topo, const 
       {"topology_faces", topo.faces.capacity() * sizeof(topo.faces[0])},
       {"topology_face_cells", topo.face_cells.capacity() * sizeof(topo.face_cells[0])},
       {"topology_cell_faces", topo.cell_faces.capacity() * sizeof(topo.cell_faces[0])},
-      {"topology_vertex_faces", topo.vertex_faces.bytes()},
       {"topology_vertex_cells", topo.vertex_cells.bytes()},
       {"topology_cell_orientation", topo.cell_orientation.capacity()},
       {"octree", octree ? octree->bytes() : 0},

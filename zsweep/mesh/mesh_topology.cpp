@@ -129,7 +129,7 @@ std::array<VertexId, 3> MeshTopology::outward_face(const TetMesh& mesh, CellId c
 
 std::size_t MeshTopology::bytes() const {
   return faces.size() * sizeof(faces[0]) + face_cells.size() * sizeof(face_cells[0]) +
-         cell_faces.size() * sizeof(cell_faces[0]) + vertex_faces.bytes() + vertex_cells.bytes() +
+         cell_faces.size() * sizeof(cell_faces[0]) + vertex_cells.bytes() +
          cell_orientation.size();
 }
 
@@ -196,10 +196,6 @@ MeshTopology build_topology(const TetMesh& mesh) {
   }
 
   // 4. Use sets.
-  topo.vertex_faces = invert(nv, [&](auto&& emit) {
-    for (std::size_t f = 0; f < nf; ++f)
-      for (VertexId v : topo.faces[f]) emit(v, static_cast<std::uint32_t>(f));
-  });
   topo.vertex_cells = invert(nv, [&](auto&& emit) {
     for (std::size_t c = 0; c < nc; ++c)
       for (VertexId v : mesh.tets[c]) emit(v, static_cast<std::uint32_t>(c));

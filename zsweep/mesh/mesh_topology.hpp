@@ -1,5 +1,5 @@
 // MeshTopology: the view-independent connectivity the sweeps need, built once per mesh.
-// Unique faces with their one or two cells, cell→face, and vertex→face / vertex→cell use sets.
+// Unique faces with their one or two cells, cell→face, and the vertex→cell use sets.
 #pragma once
 
 #include <array>
@@ -22,8 +22,10 @@ struct MeshTopology {
   std::vector<std::array<CellId, 2>> face_cells;
   // cell_faces[c][k] is the face of cell c opposite its local vertex k.
   std::vector<std::array<FaceId, 4>> cell_faces;
-  Csr vertex_faces;  // face use set of each vertex (ascending face ids)
-  Csr vertex_cells;  // cell use set of each vertex (ascending cell ids)
+  // Cell use set of each vertex (ascending cell ids). A vertex's face use set is not kept: its
+  // faces are those of its cells, and what the sweeps need of it (the farthest vertex) is the
+  // same over either set.
+  Csr vertex_cells;
   // +1 or -1: the sign of each cell's volume, so its faces can be ordered outward. A
   // zero-volume cell has no sign of its own; it takes the one that orients it consistently
   // with a neighbour that has volume (through chains of zero-volume cells), so a flat cell on

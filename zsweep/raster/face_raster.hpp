@@ -140,8 +140,8 @@ struct FacePlanes {
   float x_origin, y_origin, qa, qx, qy, pa, px, py;
 
   explicit FacePlanes(const FaceSetup& f)
-      : x_origin(float(plane_origin(f.X[0])) * (1.0f / kSubpixel)),
-        y_origin(float(plane_origin(f.Y[0])) * (1.0f / kSubpixel)),
+      : x_origin(static_cast<float>(plane_origin(f.X[0]))),
+        y_origin(static_cast<float>(plane_origin(f.Y[0]))),
         qa(f.qa), qx(f.qx), qy(f.qy), pa(f.pa), px(f.px), py(f.py) {}
   FaceRow<Orthographic> row(int y) const {
     const float dy = (float(y) + 0.5f) - y_origin;

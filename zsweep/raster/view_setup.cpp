@@ -82,8 +82,6 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
   vs.faces.resize(nf);
   vs.face_near.resize(nf);
   vs.face_target.resize(nf);
-  BigVector<float>& face_far = scratch.face_far;  // farthest vertex of each face, for the use-set targets
-  face_far.resize(nf);
   const int W = camera.width(), H = camera.height();
   std::atomic<std::size_t> empty{0};
   std::mutex far_mutex;
@@ -96,7 +94,6 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
         fs = FaceSetup{};
         fs.tag = FaceSetup::kEmptyFace;
         vs.face_near[f] = 0;
-        face_far[f] = -std::numeric_limits<float>::infinity();  // sets no compositing target
         continue;
       }
       std::array<VertexId, 3> v = topo.faces[f];
@@ -112,7 +109,6 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
       }
       const Vec3 a = vs.screen[v[0]], b = vs.screen[v[1]], c = vs.screen[v[2]];
       vs.face_near[f] = static_cast<float>(std::max(0.0, std::min({a.z, b.z, c.z})));
-      face_far[f] = static_cast<float>(std::max({a.z, b.z, c.z}));
       std::int32_t X[3] = {snap(a.x), snap(b.x), snap(c.x)};
       std::int32_t Y[3] = {snap(a.y), snap(b.y), snap(c.y)};
       const bool far = beyond_guard(a.x) || beyond_guard(b.x) || beyond_guard(c.x) || beyond_guard(a.y) ||
@@ -161,8 +157,8 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
       auto p_of = [&](const Vec3& p, double s) { return vs.orthographic ? s : s / p.z; };
       const PlaneFit qf = fit_plane(pa, pb, pc, q_of(pa), q_of(pb), q_of(pc));
       const PlaneFit pf = fit_plane(pa, pb, pc, p_of(pa, sa), p_of(pb, sb), p_of(pc, sc));
-      // The reference point is the snapped vertex 0: evaluate the true planes there.
-      const double xa = double(plane_origin(X[0])) / kSubpixel, ya = double(plane_origin(Y[0])) / kSubpixel;
+      // The reference point is near the snapped vertex 0: evaluate the true planes there.
+      const double xa = plane_origin(X[0]), ya = plane_origin(Y[0]);
       fs.qx = static_cast<float>(qf.vx);
       fs.qy = static_cast<float>(qf.vy);
       fs.qa = static_cast<float>(q_of(pa) + qf.vx * (xa - pa.x) + qf.vy * (ya - pa.y));
@@ -178,13 +174,30 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
             [](const FarFaceEdges& x, const FarFaceEdges& y) { return x.face < y.face; });
 
   // Target z: farthest vertex over each vertex's face use set, read at the face's leading
-  // (nearest, lowest id on ties) vertex.
+  // (nearest, lowest id on ties) vertex. The projected faces of a vertex are those of its visible
+  // cells, and any two vertices of a tet share a face, so that is the farthest vertex of its
+  // visible cells: gathered from the cell use set rather than a face use set 1.5 times its size.
+  BigVector<float>& cell_far = scratch.cell_far;
+  cell_far.resize(mesh.cell_count());
+  parallel_for(0, mesh.cell_count(), 8192, [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c) {
+      bool visible = !skipped || !skipped->active();
+      for (int k = 0; k < 4 && !visible; ++k) {
+        const auto& fc = face_cells[topo.cell_faces[c][k]];
+        visible = fc[0] == c || fc[1] == c;
+      }
+      float far = -std::numeric_limits<float>::infinity();  // an invisible cell sets no target
+      if (visible)
+        for (VertexId u : mesh.tets[c]) far = std::max(far, static_cast<float>(vs.screen[u].z));
+      cell_far[c] = far;
+    }
+  });
   BigVector<float>& vertex_far = scratch.vertex_far;
   vertex_far.resize(mesh.vertex_count());
   parallel_for(0, mesh.vertex_count(), 4096, [&](const auto& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
       float far = static_cast<float>(vs.screen[v].z);
-      for (std::uint32_t f : topo.vertex_faces.row(v)) far = std::max(far, face_far[f]);
+      for (std::uint32_t c : topo.vertex_cells.row(v)) far = std::max(far, cell_far[c]);
       vertex_far[v] = far;
     }
   });

@@ -23,7 +23,7 @@ inline constexpr std::uint32_t kBoundaryExit = 1u << 31;   // boundary face, ray
 
 // A face ready to rasterise. The planes give, at a pixel centre (px, py) in pixels,
 // q = qa + qx·(px − xa) + qy·(py − ya) and likewise p, where (xa, ya) is the snapped vertex 0
-// (plane_origin: clamped to ±2^15 pixels).
+// rounded to 1/256 pixel (plane_origin).
 // Orthographic: q is depth and p the normalised scalar. Perspective: q = 1/depth, p = s/depth.
 struct FaceSetup {
   std::int32_t X[3], Y[3];  // snapped, ordered so area2 > 0 (clamped to the guard band if kFarFace)
@@ -62,10 +62,10 @@ struct ViewSetup {
 // so a later frame of the same mesh writes into memory the first one already faulted in.
 struct ViewSetupScratch {
   BigVector<double> scalar;      // per vertex: normalised scalar
-  BigVector<float> face_far;     // per face: farthest vertex depth
+  BigVector<float> cell_far;     // per cell: farthest vertex depth (-inf if invisible)
   BigVector<float> vertex_far;   // per vertex: farthest depth over its face use set
   std::size_t bytes() const {
-    return scalar.capacity() * sizeof(double) + (face_far.capacity() + vertex_far.capacity()) * sizeof(float);
+    return scalar.capacity() * sizeof(double) + (cell_far.capacity() + vertex_far.capacity()) * sizeof(float);
   }
 };
 
