@@ -155,7 +155,7 @@ struct CaseResult {
   double unsnapped_max_abs = -1;  // snapped cases: the mesh as given, vs its own reference
   // Empty space (RenderOptions::skip_empty_space, the default): what the frames skipped, and
   // the largest difference from the same view rendered with every cell (-1: nothing skipped).
-  std::size_t cells_skipped = 0, faces_skipped = 0;
+  std::size_t cells_skipped = 0, cells_merged = 0, faces_skipped = 0;
   double keep_max_abs = -1;
 };
 
@@ -247,6 +247,7 @@ inline CaseResult check_hard_case(const HardCase& c) {
     if (first) {
       result.hash = h;
       result.cells_skipped = f.stats.cells_skipped;
+      result.cells_merged = f.stats.cells_merged;
       result.faces_skipped = f.stats.faces_skipped;
     }
     first = false;

@@ -48,37 +48,61 @@ const TransferFunction kBands{{0.0, 0.25, 0.45, 0.55, 0.7, 1.0},
 // Emission only, constant above a step: the image is the visible region's chord length.
 const TransferFunction kChordAbove{{0.0, 0.35, 0.36, 1.0}, {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 1, 1, 0}, {1, 1, 1, 0}}};
 
-// Independently of TfPieces: a cell is invisible when the function is zero at both ends of its
-// scalar range and at every knot between (piecewise linear: then zero throughout).
-bool zero_on(const TransferFunction& tf, double lo, double hi) {
-  auto zero = [&](double s) {
-    const Optical v = tf.at(s);
-    return v.r == 0 && v.g == 0 && v.b == 0 && v.kappa == 0;
-  };
-  if (!zero(lo) || !zero(hi)) return false;
+// Two regions of constant emission without absorption ([0, 0.3] and [0.7, 1], different colours)
+// with an absorbing band between: rays cross from one region into varied cells and into the other
+// region or back into the same one.
+const TransferFunction kTwoRegions{{0.0, 0.3, 0.4, 0.6, 0.7, 1.0},
+                                   {{0.9, 0.3, 0.1, 0}, {0.9, 0.3, 0.1, 0}, {0.4, 0.6, 0.2, 2.5}, {0.2, 0.2, 0.8, 1.0},
+                                    {0.1, 0.5, 0.9, 0}, {0.1, 0.5, 0.9, 0}}};
+
+// Independently of TfPieces: the function takes `want` at both ends of [lo, hi] and at every
+// knot between (piecewise linear: then throughout).
+template <class Want>
+bool all_on(const TransferFunction& tf, double lo, double hi, Want want) {
+  if (!want(tf.at(lo)) || !want(tf.at(hi))) return false;
   for (double k : tf.knots)
-    if (k > lo && k < hi && !zero(k)) return false;
+    if (k > lo && k < hi && !want(tf.at(k))) return false;
   return true;
+}
+// A cell is invisible when the function is zero on its scalar range.
+bool zero_on(const TransferFunction& tf, double lo, double hi) {
+  return all_on(tf, lo, hi, [](const Optical& v) { return v.r == 0 && v.g == 0 && v.b == 0 && v.kappa == 0; });
+}
+// Cells are merged when the function is one non-zero emission without absorption on their range
+// (two cells sharing a face: on the union of their ranges).
+bool uniform_on(const TransferFunction& tf, double lo, double hi) {
+  const Optical first = tf.at(lo);
+  if (first.kappa != 0 || (first.r == 0 && first.g == 0 && first.b == 0)) return false;
+  return all_on(tf, lo, hi, [&](const Optical& v) {
+    return v.r == first.r && v.g == first.g && v.b == first.b && v.kappa == 0;
+  });
 }
 
 struct Expected {
-  std::size_t cells = 0, faces = 0;
+  std::size_t cells = 0, merged = 0, faces = 0;
 };
 Expected expected_skips(const TetMesh& mesh, const TransferFunction& tf) {
   const MeshTopology topo = build_topology(mesh);
   const ScalarRange range = scalar_range(mesh);
-  std::vector<bool> hidden(mesh.cell_count());
+  std::vector<bool> hidden(mesh.cell_count()), uniform(mesh.cell_count());
+  std::vector<double> lo(mesh.cell_count(), 2), hi(mesh.cell_count(), -1);
   Expected e;
   for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
-    double lo = 2, hi = -1;
     for (VertexId v : mesh.tets[c]) {
-      lo = std::min(lo, range.normalise(mesh.scalars[v]));
-      hi = std::max(hi, range.normalise(mesh.scalars[v]));
+      lo[c] = std::min(lo[c], range.normalise(mesh.scalars[v]));
+      hi[c] = std::max(hi[c], range.normalise(mesh.scalars[v]));
     }
-    hidden[c] = zero_on(tf, lo, hi);
+    hidden[c] = zero_on(tf, lo[c], hi[c]);
+    uniform[c] = uniform_on(tf, lo[c], hi[c]);
     e.cells += hidden[c];
+    e.merged += uniform[c];
   }
-  for (const auto& fc : topo.face_cells) e.faces += hidden[fc[0]] && (fc[1] == kNoCell || hidden[fc[1]]);
+  for (const auto& fc : topo.face_cells) {
+    const bool both_hidden = hidden[fc[0]] && (fc[1] == kNoCell || hidden[fc[1]]);
+    const bool one_region = fc[1] != kNoCell && uniform[fc[0]] && uniform[fc[1]] &&
+                            uniform_on(tf, std::min(lo[fc[0]], lo[fc[1]]), std::max(hi[fc[0]], hi[fc[1]]));
+    e.faces += both_hidden || one_region;
+  }
   return e;
 }
 
@@ -88,11 +112,13 @@ void check_empty_space(HardCase c, const TransferFunction& tf, double tol = 1e-5
   c.tf = tf;
   c.tol = tol;
   const Expected want = expected_skips(*c.mesh, tf);
-  INFO(c.name << ": expected " << want.cells << " cells, " << want.faces << " faces skipped");
-  REQUIRE(want.cells > 0);
-  REQUIRE(want.cells < c.mesh->cell_count());
+  INFO(c.name << ": expected " << want.cells << " cells skipped, " << want.merged << " merged, " << want.faces
+              << " faces skipped");
+  REQUIRE(want.cells + want.merged > 0);
+  REQUIRE(want.cells + want.merged < c.mesh->cell_count());
   const CaseResult r = check_hard_case(c);
   CHECK(r.cells_skipped == want.cells);
+  CHECK(r.cells_merged == want.merged);
   CHECK(r.faces_skipped == want.faces);
   CHECK(r.keep_max_abs >= 0);
 }
@@ -178,6 +204,29 @@ TEST_CASE("hard case, empty space: a non-convex mesh, and a seam of duplicated v
   HardCase across = aligned_case(seam, "seam shell, across the seam");
   across.view = scaled_view(mesh_bounds(seam), 41, 41, 12.0, 90.0);
   check_empty_space(across, kLowEmpty);
+}
+
+TEST_CASE("hard case, uniform regions: runs of constant emission merged, rays leaving and re-entering them", "[hard][sweep]") {
+  const Vec3 a{-0.4, 0.1, 0.0}, b{0.45, -0.2, 0.3};
+  // Low islands (one region) around two points inside a high shell (the other region).
+  const TetMesh holes = with_field(box(), [&](const Vec3& p) { return std::min(distance(p, a), distance(p, b)); });
+  check_empty_space(oblique_case(holes, "two regions, islands in a shell"), kTwoRegions);
+  check_empty_space(perspective_case(holes, "two regions, islands in a shell"), kTwoRegions);
+  check_empty_space(aligned_case(holes, "two regions, islands in a shell"), kTwoRegions);
+  // Most of a non-convex mesh one region: along the tunnel rays leave it through the mesh's
+  // boundary and enter it again through another boundary face of the same region.
+  const TetMesh nonconvex = with_field(generate_nonconvex(6), [](const Vec3& p) { return length(p - Vec3{0.2, 0, 0}); });
+  HardCase tunnel = aligned_case(nonconvex, "two regions, nonconvex, along the tunnel");
+  tunnel.view = scaled_view(mesh_bounds(nonconvex), 41, 41, 24.0, 90.0);
+  check_empty_space(tunnel, kTwoRegions);
+  check_empty_space(oblique_case(nonconvex, "two regions, nonconvex"), kTwoRegions);
+  // A seam of duplicated vertices through a region: its two sides are coincident boundary faces
+  // of one label, left and entered at the same depth.
+  const TetMesh seam = with_field(seam_box(8, 3), [](const Vec3& p) { return length(p - Vec3{-0.3, 0.1, 0}); });
+  HardCase across = aligned_case(seam, "two regions, across a seam");
+  across.view = scaled_view(mesh_bounds(seam), 41, 41, 12.0, 90.0);
+  check_empty_space(across, kTwoRegions);
+  check_empty_space(oblique_case(seam, "two regions, seam"), kTwoRegions);
 }
 
 TEST_CASE("empty space: a function invisible everywhere projects nothing and renders zeros", "[hard][sweep]") {

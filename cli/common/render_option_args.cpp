@@ -14,7 +14,7 @@ void declare_render_option_args(Args& args, const char* scheduler_help) {
               "segment integrator: auto (per scene, the fastest whose error bound is <= 1/255)|constant|taylor[:STEPS]|"
               "linear-exact|preintegrated[:TABLE]|quadrature[:POINTS]",
               "auto")
-      .option("empty-space", "MODE", "skip (cells the transfer function makes invisible are not rendered) or keep", "skip")
+      .option("empty-space", "MODE", "skip (cells the transfer function makes invisible are not rendered, and faces inside a region of constant emission without absorption are not projected) or keep", "skip")
       .option("early-termination", "EPS", "stop a ray once its opacity reaches 1 - EPS (0: never)", "0");
 }
 

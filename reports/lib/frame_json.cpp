@@ -37,6 +37,7 @@ nlohmann::json frame_totals_json(const FrameStats& s) {
   j["peak_list_bytes"] = s.peak_list_bytes;
   j["empty_faces"] = s.empty_faces;
   j["cells_skipped"] = s.cells_skipped;
+  j["cells_merged"] = s.cells_merged;
   j["faces_skipped"] = s.faces_skipped;
   j["optics"] = {{"integrator", s.optics.spec.name()},
                  {"automatic", s.optics.automatic},

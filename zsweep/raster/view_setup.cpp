@@ -66,7 +66,8 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
   vs.far_faces.clear();
   vs.empty_faces = 0;
   vs.orthographic = camera.orthographic();
-  const std::array<CellId, 2>* face_cells = skipped && skipped->active() ? skipped->face_cells.data() : topo.face_cells.data();
+  const bool skipping = skipped && skipped->active();
+  const std::array<CellId, 2>* face_cells = skipping ? skipped->face_cells.data() : topo.face_cells.data();
   vs.face_cells = face_cells;
   vs.screen.resize(mesh.vertex_count());
   BigVector<double>& scalar = scratch.scalar;  // normalised, shared by every face of a vertex
@@ -90,7 +91,7 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
     for (std::size_t f = r.begin(); f != r.end(); ++f) {
       FaceSetup& fs = vs.faces[f];
       const std::array<CellId, 2>& cells = face_cells[f];
-      if (cells[0] == kNoCell) {  // no visible cell: empty space, never projected
+      if (cells[0] == kNoCell) {  // no visible side: empty space or inside a region, never projected
         fs = FaceSetup{};
         fs.tag = FaceSetup::kEmptyFace;
         vs.face_near[f] = 0;
@@ -99,9 +100,11 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
       std::array<VertexId, 3> v = topo.faces[f];
       const bool boundary = cells[1] == kNoCell;
       if (boundary) {
-        // Order the vertices outward from the face's (visible) cell, so the snapped area's sign
-        // says whether the ray enters or leaves the mesh (the visible region) here.
-        const CellId c = cells[0];
+        // Order the vertices outward from the face's visible cell (its own, not its region's
+        // label), so the snapped area's sign says whether the ray enters or leaves the mesh (the
+        // visible region) here.
+        const std::array<CellId, 2>& own = topo.face_cells[f];
+        const CellId c = skipping && skipped->hidden[own[0]] ? own[1] : own[0];
         int k = 0;
         while (topo.cell_faces[c][k] != f) ++k;
         v = topo.outward_face(mesh, c, k);
@@ -175,17 +178,14 @@ void make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera&
 
   // Target z: farthest vertex over each vertex's face use set, read at the face's leading
   // (nearest, lowest id on ties) vertex. The projected faces of a vertex are those of its visible
-  // cells, and any two vertices of a tet share a face, so that is the farthest vertex of its
+  // cells (with uniform regions, a subset: counting their inner faces only moves a target
+  // farther), and any two vertices of a tet share a face, so that is the farthest vertex of its
   // visible cells: gathered from the cell use set rather than a face use set 1.5 times its size.
   BigVector<float>& cell_far = scratch.cell_far;
   cell_far.resize(mesh.cell_count());
   parallel_for(0, mesh.cell_count(), 8192, [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
-      bool visible = !skipped || !skipped->active();
-      for (int k = 0; k < 4 && !visible; ++k) {
-        const auto& fc = face_cells[topo.cell_faces[c][k]];
-        visible = fc[0] == c || fc[1] == c;
-      }
+      const bool visible = !skipping || !skipped->hidden[c];
       float far = -std::numeric_limits<float>::infinity();  // an invisible cell sets no target
       if (visible)
         for (VertexId u : mesh.tets[c]) far = std::max(far, static_cast<float>(vs.screen[u].z));

@@ -39,7 +39,8 @@ struct FrameStats {
   std::size_t peak_list_bytes = 0;
   std::size_t empty_faces = 0;     // zero snapped area or off screen
   std::size_t cells_skipped = 0;   // empty space: invisible under the transfer function
-  std::size_t faces_skipped = 0;   // empty space: no visible cell, never set up or projected
+  std::size_t cells_merged = 0;    // uniform-emission regions: cells whose shared faces are skipped
+  std::size_t faces_skipped = 0;   // no visible side (empty space, inside a region): never set up or projected
   OpticsChoice optics;             // the integrator that ran and what its transfer function became
   std::vector<double> worker_busy_s;
   int threads = 1;

@@ -44,8 +44,9 @@ struct RenderOptions {
   // Early ray termination: stop once accumulated opacity ≥ 1 − ε (ε = 0: never).
   double early_termination = 0;
   // Empty-space skipping: cells the transfer function makes invisible are not rendered, their
-  // faces not projected (empty_space.hpp); false renders every cell (the same image up to
-  // the float rounding of scalars within a cell of an invisible range's end).
+  // faces not projected, and the faces shared by cells of one constant-emission, non-absorbing
+  // piece are not projected either (empty_space.hpp); false renders every face (the same image
+  // up to float rounding: of scalars within a cell of an invisible range's end, of summed lengths).
   bool skip_empty_space = true;
   const TileObserver* tile_observer = nullptr;
   // Tiled frames only: who sweeps which tile when a frame is split across processes (the MPI

@@ -64,6 +64,7 @@ void Renderer::render(const Camera& camera, const RenderOptions& options, Frame&
   frame.stats.setup_s = seconds_since(t0);
   frame.stats.empty_faces = view_.empty_faces;
   frame.stats.cells_skipped = empty.cells_skipped;
+  frame.stats.cells_merged = empty.cells_merged;
   frame.stats.faces_skipped = empty.faces_skipped;
   const FrameInputs in{scene_, topo_, camera, options, view_, octree_, sweep_};
   std::visit([&](const auto& integrator) { sweep_frame(in, integrator, frame); },

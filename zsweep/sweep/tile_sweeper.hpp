@@ -311,20 +311,22 @@ class TileSweeper {
     return true;
   }
 
-  // The cell the ray is in just behind `node`: the one of node's cells the previous entry
-  // did not share (kNoCell: outside the mesh), or kUnknownCell where the chain of cells is
-  // broken.
+  // The cell (or uniform region) the ray is in just behind `node`: through a boundary face, the
+  // crossing count says whether it is inside (a region is not convex, so leaving it and entering
+  // it again are two boundary faces of one label); through an inner face, the one of node's
+  // cells the previous entry did not share, or kUnknownCell where the chain of cells is broken.
   CellId cell_after(std::size_t p, const PixelEntry& node) const {
     const std::array<CellId, 2>& n = face_cells_[node.tag & kFaceIdMask];
+    if (n[1] == kNoCell) {
+      const int inside = inside_[p] + ((node.tag & kBoundaryEnter) ? 1 : 0) - ((node.tag & kBoundaryExit) ? 1 : 0);
+      return inside > 0 ? n[0] : kNoCell;
+    }
     if (last_tag_[p] != kNoTag) {
       const std::array<CellId, 2>& b = face_cells_[last_tag_[p] & kFaceIdMask];
       for (int i = 0; i < 2; ++i)
-        if (n[i] != kNoCell && (n[i] == b[0] || n[i] == b[1])) return n[1 - i];
+        if (n[i] == b[0] || n[i] == b[1]) return n[1 - i];
     }
-    if (n[1] != kNoCell) return kUnknownCell;
-    // Entering or leaving through a boundary face: the crossing count says which.
-    const int inside = inside_[p] + ((node.tag & kBoundaryEnter) ? 1 : 0) - ((node.tag & kBoundaryExit) ? 1 : 0);
-    return inside > 0 ? n[0] : kNoCell;
+    return kUnknownCell;
   }
 
   // ~700 float ulps: besides rounding, this covers pairs that sub-pixel snapping inverted

@@ -133,6 +133,7 @@ json tf_row(const OpticsExperimentConfig& cfg, const OpticsDataset& d, const std
           {"error_bound", std::isfinite(c.error_bound) ? json(c.error_bound) : json(nullptr)},
           {"reason", c.reason},
           {"cells_skipped", f.stats.cells_skipped},
+          {"cells_merged", f.stats.cells_merged},
           {"faces_skipped", f.stats.faces_skipped},
           {"frame_s", fast_s},
           {"max_abs", e.max_abs},
