@@ -278,8 +278,8 @@ inline CaseResult check_hard_case(const HardCase& c) {
   }
   if (c.snap) {
     // The mesh as given, with the sweep's sub-pixel snapping of coverage: pixel centres within
-    // 1/362 pixel of an edge may take the neighbouring face's plane, a continuous error that
-    // stays below what an 8-bit image shows.
+    // 1/92682 pixel (half a snap step's diagonal) of an edge may take the neighbouring face's
+    // plane, a continuous error that stays below what an 8-bit image shows.
     const TopoScene plain = {build_topology(*c.mesh), make_scene(*c.mesh, c.tf, c.unit)};
     const Image plain_ref = render_reference(plain.scene, c.nudge ? ref_camera : camera, ropt);
     RenderOptions o;
