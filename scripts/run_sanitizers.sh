@@ -4,8 +4,8 @@
 # (schedulers, allocators, thread counts, per-thread stats and counters, the hard cases).
 # Usage: scripts/run_sanitizers.sh [asan|tsan|all]   (default: all). Installs nothing beyond
 # scripts/install_deps.sh (gcc's own sanitizer runtimes). Any report fails the run.
-# Cost from a clean build tree on 2 cores (2026-12-12, cores shared with other builds, load ~3-4):
-# asan 1246 s (179 tests), tsan 534 s (63 test cases); projected ~1.8x less on a quiet machine.
+# Cost on the quiet 2-core machine (2026-12-17): asan 2048 s (an old tree, nearly every file
+# rebuilt, 27 min of it the build; 353 tests in 427 s), tsan 741 s from a clean tree.
 # .ci/run runs each after the normal tests only when its estimate fits in the rest of its
 # 30-minute budget: both on a quiet machine; under load asan (or, in between, tsan) is skipped
 # with a message on stderr, and the full coverage is then this script run by hand.
@@ -26,8 +26,10 @@ run_asan() {
   bash scripts/install_deps.sh
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j "$jobs"
-  # halt_on_error/abort: the first report fails its test; leaks are errors too.
+  # halt_on_error/abort: the first report fails its test; leaks are errors too, but for the
+  # third-party ones .ci/lsan.supp names.
   ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1" \
+  LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --preset asan -j "$jobs"
 }

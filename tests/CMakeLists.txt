@@ -13,10 +13,14 @@ include(Catch)
 # Tests tagged [process-exact] count what the whole process does (page faults to the page, its
 # threads to the thread). A sanitizer changes exactly that: ASan and TSan fault in shadow memory
 # beside every page and TSan starts a thread of its own. Sanitizer builds leave them out; the
-# plain builds run them.
+# plain builds run them. Tests tagged [valgrind] run the project's own binaries under valgrind,
+# which cannot run an ASan build (its shadow memory reservation): ASan builds leave them out.
 set(ZS_SANITIZER_EXCLUDE "")
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   set(ZS_SANITIZER_EXCLUDE "~[process-exact]")
+endif()
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  string(APPEND ZS_SANITIZER_EXCLUDE "~[valgrind]")
 endif()
 catch_discover_tests(zsweep_tests TEST_SPEC "~[slow]~[.]${ZS_SANITIZER_EXCLUDE}" PROPERTIES TIMEOUT 600)
 catch_discover_tests(zsweep_tests TEST_SPEC "[slow]~[.]${ZS_SANITIZER_EXCLUDE}" TEST_PREFIX "slow:" PROPERTIES LABELS slow TIMEOUT 3600)

@@ -537,7 +537,7 @@ TEST_CASE("repro experiments: every report validates on tiny generated scenes", 
 
 #ifdef ZS_CACHESIM_EXE
 #ifdef ZS_TLBGRIND_LIB
-TEST_CASE("repro fig3: the TLB column simulated by zs-tlbgrind on a tiny scene", "[repro][tlb]") {
+TEST_CASE("repro fig3: the TLB column simulated by zs-tlbgrind on a tiny scene", "[repro][tlb][valgrind]") {
   TinyRun run;
   run.plan.fig3_runs = {"original", "4x4"};
   run.plan.fig3_tlb_runs = {"original", "4x4"};

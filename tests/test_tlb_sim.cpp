@@ -170,7 +170,7 @@ TEST_CASE("zs-tlbgrind sees the data accesses lackey prints: the same misses, le
 }
 
 #ifdef ZS_CACHESIM_EXE
-TEST_CASE("zsweep_cachesim --simulate tlb: a small render's misses per frame and per tile", "[counters][tlb]") {
+TEST_CASE("zsweep_cachesim --simulate tlb: a small render's misses per frame and per tile", "[counters][tlb][valgrind]") {
   const auto dir = test::scratch_dir("cachesim-tlb");
   const std::string out = (dir / "tlb.json").string();
   const int rc = std::system((std::string(ZS_CACHESIM_EXE) + " gaussians:8 --size 32 --runs original,4x4 --simulate tlb "
