@@ -162,11 +162,15 @@ class LoopbackServer {
     }
     port_ = std::stoi(slurp(port_file_));
   }
-  ~LoopbackServer() {
+  ~LoopbackServer() { stop(); }
+  // Ends the server and waits for it. Call it before removing `work`: a request handler still
+  // running (the slow mode's, after its client was interrupted) writes its log line there.
+  void stop() {
     if (pid_ <= 0) return;
     ::kill(pid_, SIGTERM);
     int status = 0;
     ::waitpid(pid_, &status, 0);
+    pid_ = -1;
   }
   LoopbackServer(const LoopbackServer&) = delete;
   LoopbackServer& operator=(const LoopbackServer&) = delete;
@@ -446,6 +450,7 @@ TEST_CASE("data fetch refuses a corrupted file, naming the checksums, and keeps 
                    wrong_sha + ", the manifest says " + manifest_entry(victim).sha256) != std::string::npos);
   CHECK(r.out.empty());
   CHECK(files_under(dir) == downloadable_before(victim));  // the verified ones kept; no temporary, no victim
+  server.stop();
   fs::remove_all(work);
 }
 
@@ -462,6 +467,7 @@ TEST_CASE("data fetch leaves no partial file when the server stops mid-file", "[
         std::string::npos);
   CHECK(r.err.find("nothing was kept") != std::string::npos);
   CHECK(files_under(dir) == downloadable_before(victim));
+  server.stop();
   fs::remove_all(work);
 }
 
@@ -508,6 +514,7 @@ TEST_CASE("data fetch leaves no partial file when a write fails, as on a full di
   CHECK(r.code == 1);
   CHECK(r.err.find("cannot write " + (dir / first).string() + ": File too large") != std::string::npos);
   CHECK(!fs::exists(dir));
+  server.stop();
   fs::remove_all(work);
 }
 
@@ -521,6 +528,7 @@ TEST_CASE("data fetch without --dir puts the data in $XDG_DATA_HOME/zsweep", "[f
   CHECK(r.code == 0);
   CHECK(files_under(work / "xdg" / "zsweep").size() == downloadable_paths().size());
   CHECK(r.out.find("export ZS_DATA_DIR=" + (work / "xdg" / "zsweep").string()) != std::string::npos);
+  server.stop();
   fs::remove_all(work);
 }
 
@@ -553,5 +561,6 @@ TEST_CASE("data fetch interrupted mid-file (SIGTERM) leaves no partial file", "[
   CHECK(r.code == 1);
   CHECK(r.err.find(server.url() + "/" + victim + ": interrupted; nothing was kept") != std::string::npos);
   CHECK(!fs::exists(dir));
+  server.stop();
   fs::remove_all(work);
 }
