@@ -72,11 +72,9 @@ TfPieces::TfPieces(const TransferFunction& tf) {
       if (!invisible_.empty() && invisible_.back().hi == p.s_lo) invisible_.back().hi = p.s_hi;
       else invisible_.push_back({p.s_lo, p.s_hi});
     }
-    for (std::size_t i = 0; i < pieces_.size(); ++i) {
-      const Piece& p = pieces_[i];
+    for (const Piece& p : pieces_)
       if (p.kind == PieceKind::Emissive && p.lo.r == p.hi.r && p.lo.g == p.hi.g && p.lo.b == p.hi.b)
-        uniform_emission_.push_back({p.s_lo, p.s_hi, static_cast<std::uint32_t>(i)});
-    }
+        uniform_emission_.push_back({p.s_lo, p.s_hi});
     if (!build_grid()) build_bins();
   }
   emission_only_ = true;

@@ -91,15 +91,10 @@ class TfPieces {
     double lo, hi;
   };
   const std::vector<Interval>& invisible() const { return invisible_; }
-  // The closed intervals of the pieces where κ ≡ 0 and E is a non-zero constant, in order, each
-  // with its piece: there a segment's light is E·ℓ whatever its scalars, so consecutive segments
-  // inside one such piece add up to one segment of their summed length. Empty for an unordered
-  // function.
-  struct UniformInterval {
-    double lo, hi;
-    std::uint32_t piece;
-  };
-  const std::vector<UniformInterval>& uniform_emission() const { return uniform_emission_; }
+  // The closed intervals of the pieces where κ ≡ 0 and E is a non-zero constant, in order: there
+  // a segment's light is E·ℓ whatever its scalars, so consecutive segments inside one such piece
+  // add up to one segment of their summed length. Empty for an unordered function.
+  const std::vector<Interval>& uniform_emission() const { return uniform_emission_; }
 
  private:
   static constexpr std::uint32_t kNearKnot = 0x80000000u;  // flag: a bin within rounding of a knot
@@ -111,7 +106,7 @@ class TfPieces {
   std::size_t knots_given_ = 0;
   bool ordered_ = false, emission_only_ = false;
   std::vector<Interval> invisible_;
-  std::vector<UniformInterval> uniform_emission_;
+  std::vector<Interval> uniform_emission_;
   // The lookup cells: cell j is [origin + j/inv_width, origin + (j+1)/inv_width). cells_ = 0
   // (unordered knots) makes every s take find_slow.
   double cell_origin_ = 0, cell_inv_width_ = 0, cells_ = 0;

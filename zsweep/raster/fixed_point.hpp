@@ -15,9 +15,9 @@ namespace zs {
 inline constexpr int kSubpixelBits = 16;
 inline constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
 // Guard band: within ±2^13 pixels edge functions fit in int64 (|dx·dy| < 2^(2·(13+16)+2) =
-// 2^60, and an edge function sums two such products). A face with a vertex beyond it (extreme zooms) keeps clamped coordinates for its
-// bounds and is covered by exact 128-bit edge functions on coordinates snapped up to ±2^40
-// pixels (FarFaceEdges); only beyond that are vertices moved.
+// 2^60, and an edge function sums two such products). A face with a vertex beyond it (extreme
+// zooms) keeps clamped coordinates for its bounds and is covered by exact 128-bit edge functions
+// on coordinates snapped up to ±2^40 pixels (FarFaceEdges); only beyond that are vertices moved.
 inline constexpr double kGuardPixels = double(1 << 13);
 inline constexpr double kFarPixels = double(1ll << 40);
 __extension__ typedef __int128 Int128;

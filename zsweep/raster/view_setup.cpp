@@ -24,7 +24,8 @@ PlaneFit fit_plane(const Vec3& a, const Vec3& b, const Vec3& c, double va, doubl
   return {(d1 * e2y - d2 * e1y) / det, (e1x * d2 - e2x * d1) / det};
 }
 
-// Sign of twice the snapped area, exact for coordinates up to ±2^48 sub-pixels.
+// Sign of twice the snapped area, exact for coordinates up to ±2^62 sub-pixels (far faces reach
+// ±2^56).
 int area2_sign(const std::int64_t (&X)[3], const std::int64_t (&Y)[3]) {
   const Int128 a = Int128(X[1] - X[0]) * (Y[2] - Y[0]) - Int128(Y[1] - Y[0]) * (X[2] - X[0]);
   return (a > 0) - (a < 0);

@@ -23,7 +23,7 @@ inline constexpr std::uint32_t kBoundaryExit = 1u << 31;   // boundary face, ray
 
 // A face ready to rasterise. The planes give, at a pixel centre (px, py) in pixels,
 // q = qa + qx·(px − xa) + qy·(py − ya) and likewise p, where (xa, ya) is the snapped vertex 0
-// rounded to 1/256 pixel (plane_origin).
+// rounded down to 1/256 pixel (plane_origin).
 // Orthographic: q is depth and p the normalised scalar. Perspective: q = 1/depth, p = s/depth.
 struct FaceSetup {
   std::int32_t X[3], Y[3];  // snapped, ordered so area2 > 0 (clamped to the guard band if kFarFace)

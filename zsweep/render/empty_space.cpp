@@ -9,11 +9,10 @@ namespace zs {
 namespace {
 
 // The closed interval of `intervals` (sorted, disjoint) holding [lo, hi], or end.
-template <class Interval>
-auto holding(const std::vector<Interval>& intervals, double lo, double hi) {
+auto holding(const std::vector<TfPieces::Interval>& intervals, double lo, double hi) {
   // The interval that could hold lo: the last one starting at or below it.
   auto it = std::upper_bound(intervals.begin(), intervals.end(), lo,
-                             [](double s, const Interval& i) { return s < i.lo; });
+                             [](double s, const TfPieces::Interval& i) { return s < i.lo; });
   if (it == intervals.begin()) return intervals.end();
   --it;
   return hi <= it->hi ? it : intervals.end();
@@ -25,11 +24,10 @@ EmptySpace find_empty_space(const Scene& scene, const MeshTopology& topo) {
   return find_empty_space(scene, topo, TfPieces(scene.tf));
 }
 
-EmptySpace find_empty_space(const Scene& scene, const MeshTopology& topo, const TfPieces& pieces, bool merge_uniform) {
+EmptySpace find_empty_space(const Scene& scene, const MeshTopology& topo, const TfPieces& pieces) {
   EmptySpace out;
   const std::vector<TfPieces::Interval>& invisible = pieces.invisible();
-  static const std::vector<TfPieces::UniformInterval> kNone;
-  const std::vector<TfPieces::UniformInterval>& uniform = merge_uniform ? pieces.uniform_emission() : kNone;
+  const std::vector<TfPieces::Interval>& uniform = pieces.uniform_emission();
   if (invisible.empty() && uniform.empty()) return out;
   const TetMesh& mesh = *scene.mesh;
   // Per cell: its id, its region's label, or kNoCell (invisible).

@@ -52,10 +52,8 @@ struct EmptySpace {
 // Parallel over cells and faces. A cell is invisible (or uniform) when the smallest and largest
 // normalised scalar of its vertices lie in one closed interval of TfPieces::invisible() (or
 // TfPieces::uniform_emission()): inside a cell the scalar is linear, so every point of it maps
-// there, and so does every segment between two of its faces. `merge_uniform` false leaves uniform
-// cells as they are.
-EmptySpace find_empty_space(const Scene& scene, const MeshTopology& topo, const TfPieces& pieces,
-                            bool merge_uniform = true);
+// there, and so does every segment between two of its faces.
+EmptySpace find_empty_space(const Scene& scene, const MeshTopology& topo, const TfPieces& pieces);
 EmptySpace find_empty_space(const Scene& scene, const MeshTopology& topo);  // pieces of scene.tf
 
 }  // namespace zs
