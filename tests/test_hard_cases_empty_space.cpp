@@ -158,11 +158,33 @@ const TetMesh& box() {
   return m;
 }
 
+// The box with low values around two points: holes, islands or cores, as the function says.
+TetMesh two_points_box() {
+  const Vec3 a{-0.4, 0.1, 0.0}, b{0.45, -0.2, 0.3};
+  return with_field(box(), [&](const Vec3& p) { return std::min(distance(p, a), distance(p, b)); });
+}
+TetMesh nonconvex_shell() {
+  return with_field(generate_nonconvex(6), [](const Vec3& p) { return length(p - Vec3{0.2, 0, 0}); });
+}
+TetMesh seam_shell() {
+  return with_field(seam_box(8, 3), [](const Vec3& p) { return length(p - Vec3{-0.3, 0.1, 0}); });
+}
+// Face-on views along the non-convex mesh's tunnel and across the seam box's seam.
+HardCase along_tunnel_case(const TetMesh& nonconvex, const std::string& name) {
+  HardCase c = aligned_case(nonconvex, name + ", along the tunnel");
+  c.view = scaled_view(mesh_bounds(nonconvex), 41, 41, 24.0, 90.0);
+  return c;
+}
+HardCase across_seam_case(const TetMesh& seam, const std::string& name) {
+  HardCase c = aligned_case(seam, name + ", across the seam");
+  c.view = scaled_view(mesh_bounds(seam), 41, 41, 12.0, 90.0);
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("hard case, empty space: holes a ray leaves material through and re-enters it after", "[hard][sweep]") {
-  const Vec3 a{-0.4, 0.1, 0.0}, b{0.45, -0.2, 0.3};
-  const TetMesh mesh = with_field(box(), [&](const Vec3& p) { return std::min(distance(p, a), distance(p, b)); });
+  const TetMesh mesh = two_points_box();
   check_empty_space(oblique_case(mesh, "two holes"), kLowEmpty);
   check_empty_space(aligned_case(mesh, "two holes"), kLowEmpty);
   check_empty_space(oblique_case(mesh, "two holes / chord"), kChordAbove);
@@ -192,40 +214,31 @@ TEST_CASE("hard case, empty space: two invisible bands between visible layers", 
 }
 
 TEST_CASE("hard case, empty space: a non-convex mesh, and a seam of duplicated vertices", "[hard][sweep]") {
-  const TetMesh nonconvex = with_field(generate_nonconvex(6), [](const Vec3& p) { return length(p - Vec3{0.2, 0, 0}); });
+  const TetMesh nonconvex = nonconvex_shell();
   check_empty_space(oblique_case(nonconvex, "nonconvex shell"), kLowEmpty);
-  HardCase tunnel = aligned_case(nonconvex, "nonconvex shell, along the tunnel");
-  tunnel.view = scaled_view(mesh_bounds(nonconvex), 41, 41, 24.0, 90.0);
-  check_empty_space(tunnel, kLowEmpty);
+  check_empty_space(along_tunnel_case(nonconvex, "nonconvex shell"), kLowEmpty);
   // The seam's two sides are separate boundaries: an invisible region on one side only, and a
   // shell whose core straddles the seam.
-  const TetMesh seam = with_field(seam_box(8, 3), [](const Vec3& p) { return length(p - Vec3{-0.3, 0.1, 0}); });
+  const TetMesh seam = seam_shell();
   check_empty_space(oblique_case(seam, "seam shell"), kLowEmpty);
-  HardCase across = aligned_case(seam, "seam shell, across the seam");
-  across.view = scaled_view(mesh_bounds(seam), 41, 41, 12.0, 90.0);
-  check_empty_space(across, kLowEmpty);
+  check_empty_space(across_seam_case(seam, "seam shell"), kLowEmpty);
 }
 
 TEST_CASE("hard case, uniform regions: runs of constant emission merged, rays leaving and re-entering them", "[hard][sweep]") {
-  const Vec3 a{-0.4, 0.1, 0.0}, b{0.45, -0.2, 0.3};
   // Low islands (one region) around two points inside a high shell (the other region).
-  const TetMesh holes = with_field(box(), [&](const Vec3& p) { return std::min(distance(p, a), distance(p, b)); });
+  const TetMesh holes = two_points_box();
   check_empty_space(oblique_case(holes, "two regions, islands in a shell"), kTwoRegions);
   check_empty_space(perspective_case(holes, "two regions, islands in a shell"), kTwoRegions);
   check_empty_space(aligned_case(holes, "two regions, islands in a shell"), kTwoRegions);
   // Most of a non-convex mesh one region: along the tunnel rays leave it through the mesh's
   // boundary and enter it again through another boundary face of the same region.
-  const TetMesh nonconvex = with_field(generate_nonconvex(6), [](const Vec3& p) { return length(p - Vec3{0.2, 0, 0}); });
-  HardCase tunnel = aligned_case(nonconvex, "two regions, nonconvex, along the tunnel");
-  tunnel.view = scaled_view(mesh_bounds(nonconvex), 41, 41, 24.0, 90.0);
-  check_empty_space(tunnel, kTwoRegions);
+  const TetMesh nonconvex = nonconvex_shell();
+  check_empty_space(along_tunnel_case(nonconvex, "two regions, nonconvex"), kTwoRegions);
   check_empty_space(oblique_case(nonconvex, "two regions, nonconvex"), kTwoRegions);
   // A seam of duplicated vertices through a region: its two sides are coincident boundary faces
   // of one label, left and entered at the same depth.
-  const TetMesh seam = with_field(seam_box(8, 3), [](const Vec3& p) { return length(p - Vec3{-0.3, 0.1, 0}); });
-  HardCase across = aligned_case(seam, "two regions, across a seam");
-  across.view = scaled_view(mesh_bounds(seam), 41, 41, 12.0, 90.0);
-  check_empty_space(across, kTwoRegions);
+  const TetMesh seam = seam_shell();
+  check_empty_space(across_seam_case(seam, "two regions"), kTwoRegions);
   check_empty_space(oblique_case(seam, "two regions, seam"), kTwoRegions);
 }
 
