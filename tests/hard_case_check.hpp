@@ -14,7 +14,7 @@
 #include "hard_case_meshes.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
 #include "zsweep/raster/face_raster.hpp"
-#include "zsweep/raster/view_setup.hpp"
+#include "zsweep/raster/face_setup.hpp"
 #include "zsweep/reference/reference_renderer.hpp"
 #include "zsweep/render/empty_space.hpp"
 #include "zsweep/render/render_frame.hpp"
@@ -113,10 +113,12 @@ inline RasterCoverage raster_coverage(const Scene& scene, const MeshTopology& to
   const PixelRect screen{0, 0, camera.width(), camera.height()};
   RasterCoverage out;
   std::vector<int> balance(screen.area(), 0);
-  for (const FaceSetup& f : vs.faces) {
-    if (f.empty()) continue;
+  FaceSetup f;
+  FarFaceEdges far;
+  for (FaceId fid = 0; fid < vs.face_count; ++fid) {
+    if (!set_up_face(vs, fid, f, far)) continue;
     const int sign = (f.tag & kBoundaryEnter) ? 1 : (f.tag & kBoundaryExit) ? -1 : 0;
-    rasterize_face(f, screen, &vs.far_faces, [&](int x, int y) {
+    rasterize_face(f, screen, far, [&](int x, int y) {
       ++out.covered;
       balance[static_cast<std::size_t>(y) * screen.width() + x] += sign;
     });
@@ -129,8 +131,7 @@ inline RasterCoverage raster_coverage(const Scene& scene, const MeshTopology& to
     if (cells[0] != c && cells[1] != c) continue;
     PixelRect box{screen.x1, screen.y1, screen.x0, screen.y0};
     for (FaceId fid : topo.cell_faces[c]) {
-      const FaceSetup& f = vs.faces[fid];
-      if (f.empty()) continue;
+      if (!set_up_face(vs, fid, f, far)) continue;
       const PixelRect r = face_pixel_bounds(f, screen);
       if (r.empty()) continue;
       box = {std::min(box.x0, r.x0), std::min(box.y0, r.y0), std::max(box.x1, r.x1), std::max(box.y1, r.y1)};
@@ -138,9 +139,8 @@ inline RasterCoverage raster_coverage(const Scene& scene, const MeshTopology& to
     if (box.empty()) continue;
     count.assign(box.area(), 0);
     for (FaceId fid : topo.cell_faces[c]) {
-      const FaceSetup& f = vs.faces[fid];
-      if (f.empty()) continue;
-      rasterize_face(f, box, &vs.far_faces,
+      if (!set_up_face(vs, fid, f, far)) continue;
+      rasterize_face(f, box, far,
                      [&](int x, int y) { ++count[static_cast<std::size_t>(y - box.y0) * box.width() + (x - box.x0)]; });
     }
     for (int k : count) out.bad_cell_pixels += k != 0 && k != 2;

@@ -47,7 +47,7 @@ void require_exact(const FaceSetup& f, const PixelRect& clip) {
         REQUIRE(x1 <= clip.x1);
         for (int x = x0; x < x1; ++x) hit[static_cast<std::size_t>(y - clip.y0) * clip.width() + (x - clip.x0)] = 1;
       },
-      nullptr);
+      FarFaceEdges{});
   for (int y = clip.y0; y < clip.y1; ++y)
     for (int x = clip.x0; x < clip.x1; ++x) {
       INFO("face (" << f.X[0] << "," << f.Y[0] << ") (" << f.X[1] << "," << f.Y[1] << ") (" << f.X[2] << ","
@@ -112,7 +112,7 @@ TEST_CASE("span rasteriser: faces sharing an edge cover each centre of their uni
     const PixelRect clip{0, 0, 12, 12};
     std::vector<int> count(static_cast<std::size_t>(clip.area()), 0);
     for (const FaceSetup& f : mesh)
-      rasterize_face(f, clip, nullptr, [&](int x, int y) { ++count[static_cast<std::size_t>(y) * clip.width() + x]; });
+      rasterize_face(f, clip, FarFaceEdges{}, [&](int x, int y) { ++count[static_cast<std::size_t>(y) * clip.width() + x]; });
     int inside = 0;
     for (int c : count) {
       REQUIRE(c <= 1);

@@ -1,5 +1,6 @@
 // The parallel phases before the sweep (issue 18): subdivision, topology, octree, empty space,
-// view set-up and binning give the same arrays, element for element, on 1, 2 and 3 workers.
+// view set-up and binning give the same arrays, element for element, on 1, 2 and 3 workers (a
+// face's set-up is a function of the view's per-vertex arrays, which are compared).
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -8,7 +9,7 @@
 #include "zsweep/core/worker_pool.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
 #include "zsweep/mesh/subdivide.hpp"
-#include "zsweep/raster/view_setup.hpp"
+#include "zsweep/raster/face_setup.hpp"
 #include "zsweep/render/empty_space.hpp"
 #include "zsweep/sweep/face_bins.hpp"
 #include "zsweep/sweep/face_octree.hpp"
@@ -24,6 +25,7 @@ struct Phases {
   EmptySpace empty;
   ViewSetup view;
   FaceBins bins;
+  std::size_t undrawn = 0;  // faces with a visible side not drawn, as binning counts them
 };
 
 const TransferFunction kLowEmpty{{0.0, 0.35, 0.5, 1.0},
@@ -45,12 +47,15 @@ Phases run_phases(int workers) {
   spec.height = 72;
   spec.rot_y_deg = 30;
   spec.rot_x_deg = 10;
+  spec.zoom = 3;  // some faces off screen: not drawn
   const Camera camera(spec, scene.bounds);
   p.view = make_view_setup(scene, p.topo, camera, &p.empty);
   std::vector<PixelRect> tiles;
   for (int y = 0; y < 72; y += 9)
     for (int x = 0; x < 80; x += 10) tiles.push_back({x, y, x + 10, y + 9});
-  p.bins = bin_faces(p.view, tiles, 80, 72);
+  std::vector<std::uint64_t> cursors;
+  p.undrawn = bin_faces(p.view, tiles, 80, 72, p.bins, cursors);
+  REQUIRE(p.undrawn == count_undrawn_faces(p.view));
   return p;
 }
 
@@ -64,7 +69,8 @@ bool same_bytes(const A& a, const B& b) {
 TEST_CASE("the set-up phases give identical arrays on every worker count", "[renderer][determinism]") {
   const Phases one = run_phases(1);
   REQUIRE(one.empty.cells_skipped > 0);
-  REQUIRE(one.bins.items.size() > one.view.faces.size() / 4);
+  REQUIRE(one.bins.items.size() > one.view.face_count / 4);
+  REQUIRE(one.undrawn > 0);
   for (int workers : {2, 3}) {
     INFO("workers " << workers);
     const Phases p = run_phases(workers);
@@ -81,11 +87,9 @@ TEST_CASE("the set-up phases give identical arrays on every worker count", "[ren
     REQUIRE(p.octree.leaf_faces.items == one.octree.leaf_faces.items);
     REQUIRE(same_bytes(p.empty.face_cells, one.empty.face_cells));
     REQUIRE(same_bytes(p.view.screen, one.view.screen));
-    REQUIRE(same_bytes(p.view.faces, one.view.faces));
-    REQUIRE(same_bytes(p.view.face_near, one.view.face_near));
-    REQUIRE(same_bytes(p.view.face_target, one.view.face_target));
-    REQUIRE(p.view.far_faces.size() == one.view.far_faces.size());
-    REQUIRE(p.view.empty_faces == one.view.empty_faces);
+    REQUIRE(same_bytes(p.view.scalar, one.view.scalar));
+    REQUIRE(same_bytes(p.view.vertex_target, one.view.vertex_target));
+    REQUIRE(p.undrawn == one.undrawn);
     REQUIRE(p.bins.offsets == one.bins.offsets);
     REQUIRE(same_bytes(p.bins.items, one.bins.items));
   }

@@ -133,10 +133,10 @@ TEST_CASE("renderer memory by component adds up to the sizes the mesh implies", 
   const Frame f = renderer.render(cam, options("4x4", threads));
   const RendererMemory m = renderer.memory();
   const std::size_t nv = fx.mesh.vertex_count(), nf = fx.topo.face_count();
-  // Fresh arrays resized once hold exactly their elements (far faces: none at this zoom).
+  // Fresh arrays resized once hold exactly their elements: per vertex and per cell only.
   REQUIRE(f.stats.counts.faces_projected > 0);
-  REQUIRE(m.view_setup == nv * sizeof(Vec3) + nf * (sizeof(FaceSetup) + 2 * sizeof(float)));
-  REQUIRE(m.setup_scratch == nv * (sizeof(double) + sizeof(float)) + fx.mesh.cell_count() * sizeof(float));
+  REQUIRE(m.view_setup == nv * (sizeof(Vec3) + sizeof(SnappedVertex) + sizeof(double) + sizeof(float)));
+  REQUIRE(m.setup_scratch == fx.mesh.cell_count() * sizeof(float));
   // Each worker stamps every vertex; its keys hold at least its largest tile's candidates.
   std::size_t most_candidates = 0;
   for (const TileRecord& t : f.tiles) most_candidates = std::max<std::size_t>(most_candidates, t.candidate_faces);

@@ -1,7 +1,8 @@
 // The paper's target z, by its definition: a face's target is the depth of the farthest vertex
 // of the face use set of its leading (nearest, lowest id on ties) vertex, over the faces that are
 // projected (with empty-space skipping, those with a visible cell). The view set-up gathers it
-// from cell use sets instead; this checks it against faces found by brute force.
+// from cell use sets instead (per vertex; face_target reads it at the face's leading vertex);
+// this checks it against faces found by brute force.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -9,7 +10,7 @@
 
 #include "datasets/generators.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
-#include "zsweep/raster/view_setup.hpp"
+#include "zsweep/raster/face_setup.hpp"
 #include "zsweep/render/empty_space.hpp"
 
 using namespace zs;
@@ -61,7 +62,9 @@ TEST_CASE("target z is the farthest vertex of the leading vertex's face use set"
       const ViewSetup view = make_view_setup(scene, topo, camera, &empty);
       const std::vector<float> want = targets_by_definition(mesh, topo, view);
       INFO((tf ? "empty space skipped" : "every cell visible") << (projection == Projection::Perspective ? ", perspective" : ", orthographic"));
-      REQUIRE(std::equal(want.begin(), want.end(), view.face_target.begin()));
+      std::size_t differ = 0;
+      for (FaceId f = 0; f < topo.face_count(); ++f) differ += want[f] != face_target(view, f);
+      REQUIRE(differ == 0);
     }
   }
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <queue>
 
-#include "zsweep/raster/face_raster.hpp"
+#include "zsweep/raster/face_setup.hpp"
 #include "zsweep/raster/fixed_point.hpp"
 
 namespace zs {
@@ -30,12 +30,14 @@ CostMap build_cost_map(const ViewSetup& view, int W, int H, const TileCost& cost
       grid[static_cast<std::size_t>(j) * m.cw + i] = cost.per_pixel * w * h;
     }
   const PixelRect screen{0, 0, W, H};
-  for (const FaceSetup& f : view.faces) {
-    if (f.empty()) continue;
-    const PixelRect r = face_pixel_bounds(f, screen);
+  for (FaceId id = 0; id < view.face_count; ++id) {
+    const FaceBox f(view, id);
+    if (!f.drawn) continue;
+    const PixelRect r = face_pixel_bounds(f.X, f.Y, screen);
     if (r.empty()) continue;
     // The face's cost spread over its pixel bounds: per-face overhead plus its covered area.
-    const double pixels = double(area2(f.X[0], f.Y[0], f.X[1], f.Y[1], f.X[2], f.Y[2])) / (2.0 * kSubpixel * kSubpixel);
+    const double pixels =
+        std::fabs(double(area2(f.X[0], f.Y[0], f.X[1], f.Y[1], f.X[2], f.Y[2]))) / (2.0 * kSubpixel * kSubpixel);
     const double density = (cost.per_face + cost.per_entry * pixels) / double(r.area());
     for (int j = r.y0 / cell; j <= (r.y1 - 1) / cell; ++j)
       for (int i = r.x0 / cell; i <= (r.x1 - 1) / cell; ++i) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "zsweep/core/radix_sort.hpp"
-#include "zsweep/raster/face_raster.hpp"
+#include "zsweep/raster/face_setup.hpp"
 #include "zsweep/sweep/sweep_key.hpp"
 
 namespace zs {
@@ -22,7 +22,7 @@ std::size_t CullingBuffers::scratch_bytes() const {
 BinCulling::BinCulling(CullingBuffers& buffers, const ViewSetup& view, const std::vector<PixelRect>& tiles, int width,
                        int height, int workers)
     : bins_(buffers.bins), scratch_(buffers.radix_scratch) {
-  bin_faces(view, tiles, width, height, buffers.bins, buffers.bin_cursors);
+  undrawn_ = bin_faces(view, tiles, width, height, buffers.bins, buffers.bin_cursors);
   if (scratch_.size() < static_cast<std::size_t>(workers)) scratch_.resize(workers);
 }
 
@@ -38,7 +38,7 @@ OctreeCulling::OctreeCulling(CullingBuffers& buffers, const FaceOctree& octree, 
       face_stamp_(buffers.face_stamp) {
   if (face_stamp_.size() < static_cast<std::size_t>(workers)) face_stamp_.resize(workers);
   // Stamps are tile indices, which repeat from frame to frame: every one is reset.
-  for (int w = 0; w < workers; ++w) face_stamp_[w].value.assign(view.faces.size(), ~0u);
+  for (int w = 0; w < workers; ++w) face_stamp_[w].value.assign(view.face_count, ~0u);
 }
 
 void OctreeCulling::collect(int worker, std::size_t t, std::vector<std::uint64_t>& keys) {
@@ -53,8 +53,8 @@ void OctreeCulling::collect(int worker, std::size_t t, std::vector<std::uint64_t
     for (std::uint32_t f : octree_.leaf_faces.row(l)) {
       if (stamp[f] == t) continue;
       stamp[f] = static_cast<std::uint32_t>(t);
-      if (!view_.faces[f].empty() && !face_pixel_bounds(view_.faces[f], tile).empty())
-        keys.push_back(depth_key(view_.face_near[f], f));
+      const FaceBox box(view_, f);
+      if (box.drawn && !face_pixel_bounds(box.X, box.Y, tile).empty()) keys.push_back(depth_key(box.near, f));
     }
   }
   std::sort(keys.begin(), keys.end());

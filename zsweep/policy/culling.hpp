@@ -44,9 +44,11 @@ class BinCulling {
   BinCulling(CullingBuffers& buffers, const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height,
              int workers);
   void collect(int worker, std::size_t tile, std::vector<std::uint64_t>& keys);
+  std::size_t undrawn_faces() const { return undrawn_; }  // found while binning
 
  private:
   const FaceBins& bins_;
+  std::size_t undrawn_ = 0;
   std::vector<OwnLine<std::vector<std::uint64_t>>>& scratch_;  // per worker: the radix sort's
 };
 

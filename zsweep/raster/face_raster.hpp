@@ -12,10 +12,10 @@
 
 namespace zs {
 
-// Pixels whose centres can lie inside the face's snapped triangle, clipped to `clip`.
-inline PixelRect face_pixel_bounds(const FaceSetup& f, const PixelRect& clip) {
-  const std::int64_t minx = std::min({f.X[0], f.X[1], f.X[2]}), maxx = std::max({f.X[0], f.X[1], f.X[2]});
-  const std::int64_t miny = std::min({f.Y[0], f.Y[1], f.Y[2]}), maxy = std::max({f.Y[0], f.Y[1], f.Y[2]});
+// Pixels whose centres can lie inside the snapped triangle X, Y, clipped to `clip`.
+inline PixelRect face_pixel_bounds(const std::int32_t (&X)[3], const std::int32_t (&Y)[3], const PixelRect& clip) {
+  const std::int64_t minx = std::min({X[0], X[1], X[2]}), maxx = std::max({X[0], X[1], X[2]});
+  const std::int64_t miny = std::min({Y[0], Y[1], Y[2]}), maxy = std::max({Y[0], Y[1], Y[2]});
   // Centre of pixel i is i·S + S/2: the first i with centre ≥ min is ceil((min − S/2)/S).
   auto first = [](std::int64_t v) {
     const std::int64_t t = v - kSubpixel / 2;
@@ -28,6 +28,7 @@ inline PixelRect face_pixel_bounds(const FaceSetup& f, const PixelRect& clip) {
   return {std::max(clip.x0, first(minx)), std::max(clip.y0, first(miny)), std::min(clip.x1, last(maxx) + 1),
           std::min(clip.y1, last(maxy) + 1)};
 }
+inline PixelRect face_pixel_bounds(const FaceSetup& f, const PixelRect& clip) { return face_pixel_bounds(f.X, f.Y, clip); }
 
 // The far path: the same rows from 128-bit edge functions (rare: extreme zooms only).
 template <class Span>
@@ -50,18 +51,16 @@ void rasterize_far_face_spans(const FarFaceEdges& e, const PixelRect& r, Span&& 
 
 // Calls span(y, x_begin, x_end) for every row of `clip` holding pixel centres the face covers
 // (a triangle's covered centres in a row are contiguous: where the three edges' bounds meet).
-// `far`: the frame's FarFaces, needed for faces tagged kFarFace. Always inlined, with its span
+// `far`: the face's exact edges, read for faces tagged kFarFace. Always inlined, with its span
 // body, into the caller's per-face function: a call per row would cost more than the row.
 template <class Span>
-[[gnu::always_inline]] inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span&& span, const FarFaces* far) {
+[[gnu::always_inline]] inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span&& span,
+                                                        const FarFaceEdges& far) {
   const PixelRect r = face_pixel_bounds(f, clip);
   if (r.empty()) return;
   if (f.tag & kFarFace) [[unlikely]] {
-    const std::uint32_t id = f.tag & kFaceIdMask;
-    const auto it = std::lower_bound(far->begin(), far->end(), id,
-                                     [](const FarFaceEdges& e, std::uint32_t v) { return e.face < v; });
-    assert(it != far->end() && it->face == id);
-    rasterize_far_face_spans(*it, r, span);
+    assert(far.face == (f.tag & kFaceIdMask));
+    rasterize_far_face_spans(far, r, span);
     return;
   }
   std::int64_t step_x[3], step_y[3], row[3];
@@ -102,7 +101,7 @@ template <class Span>
 
 // Calls visit(x, y) for every pixel of `clip` whose centre the face covers.
 template <class Visit>
-inline void rasterize_face(const FaceSetup& f, const PixelRect& clip, const FarFaces* far, Visit&& visit) {
+inline void rasterize_face(const FaceSetup& f, const PixelRect& clip, const FarFaceEdges& far, Visit&& visit) {
   rasterize_face_spans(
       f, clip,
       [&](int y, int x0, int x1) {

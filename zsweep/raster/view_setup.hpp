@@ -1,5 +1,5 @@
-// ViewSetup: everything per frame that depends only on the camera — screen-space vertices and,
-// for every unique face, its snapped triangle, depth and scalar planes and compositing flags.
+// ViewSetup: everything per frame that depends only on the camera — screen-space vertices, their
+// scalars and target depths — and FaceSetup, one face ready to rasterise, formed from them.
 #pragma once
 
 #include <array>
@@ -30,8 +30,6 @@ struct FaceSetup {
   float qa, qx, qy;
   float pa, px, py;
   std::uint32_t tag;        // face id | kFarFace | kBoundaryEnter / kBoundaryExit
-  bool empty() const { return tag == kEmptyFace; }
-  static constexpr std::uint32_t kEmptyFace = ~0u;  // zero snapped area or off-screen
 };
 
 // The exact coverage of a kFarFace: E_i = a_i·X + b_i·Y + c_i at a snapped pixel centre (X, Y),
@@ -41,41 +39,53 @@ struct FarFaceEdges {
   std::int64_t a[3], b[3];
   Int128 c[3];
 };
-using FarFaces = std::vector<FarFaceEdges>;  // sorted by face id
+// What a frame keeps of the camera: per vertex only. A face's set-up (FaceSetup) is formed where
+// it is swept, from its three vertices here: it costs a few dozen operations, which is less than
+// writing 52 bytes per face for the whole mesh (hundreds of MB on SPX3, first-touched every
+// turntable frame and read back in sweep order, a cache miss per face).
+// A vertex as culling reads it: snapped (clamped to the guard band), its depth in float (the
+// nearest of a face's, never negative, is the face's sweep key) and where it lies off screen.
+struct SnappedVertex {
+  std::int32_t X, Y;
+  float depth;
+  std::uint32_t code;  // kLeftOf | kRightOf | kAbove | kBelow | kBeyondGuard
+  static constexpr std::uint32_t kLeftOf = 1, kRightOf = 2, kAbove = 4, kBelow = 8, kOffScreen = 15;
+  static constexpr std::uint32_t kBeyondGuard = 16;
+};
 
 struct ViewSetup {
-  BigVector<Vec3> screen;          // per vertex: (x, y, depth)
-  BigVector<FaceSetup> faces;      // per unique face
-  BigVector<float> face_near;    // per face: depth of its nearest vertex (sweep order key)
-  // per face: the paper's target z when the face's nearest vertex is swept, i.e. the depth
-  // of the farthest vertex of that vertex's face use set
-  BigVector<float> face_target;
-  FarFaces far_faces;
+  BigVector<Vec3> screen;     // per vertex: (x, y, depth)
+  BigVector<SnappedVertex> snapped;  // per vertex
+  BigVector<double> scalar;   // per vertex: normalised scalar
+  // per vertex: the paper's target z when a face whose nearest vertex this is gets swept, i.e.
+  // the depth of the farthest vertex of the vertex's face use set
+  BigVector<float> vertex_target;
   // The two cells of each face as the sweep sees them (to order near-tied entries): the mesh's,
   // or, when cells are skipped as empty space, the visible region's (EmptySpace::face_cells).
   const std::array<CellId, 2>* face_cells = nullptr;
-  std::size_t empty_faces = 0;  // zero snapped area or off screen (skipped faces not counted)
+  const TetMesh* mesh = nullptr;
+  const MeshTopology* topo = nullptr;
+  const std::uint8_t* hidden = nullptr;  // per cell, when skipping: 1 if invisible
+  std::size_t face_count = 0;
+  int width = 0, height = 0;
   bool orthographic = true;
+  bool mirrored = false;  // Camera::mirrored
 };
 
-// The per-vertex and per-face temporaries of a view set-up, kept by a Renderer between frames
+// The per-vertex and per-cell temporaries of a view set-up, kept by a Renderer between frames
 // so a later frame of the same mesh writes into memory the first one already faulted in.
 struct ViewSetupScratch {
-  BigVector<double> scalar;      // per vertex: normalised scalar
-  BigVector<float> cell_far;     // per cell: farthest vertex depth (-inf if invisible)
-  BigVector<float> vertex_far;   // per vertex: farthest depth over its face use set
-  std::size_t bytes() const {
-    return scalar.capacity() * sizeof(double) + (cell_far.capacity() + vertex_far.capacity()) * sizeof(float);
-  }
+  BigVector<float> cell_far;  // per cell: farthest vertex depth (-inf if invisible)
+  std::size_t bytes() const { return cell_far.capacity() * sizeof(float); }
 };
 
 // Bytes held by a view set-up's arrays (capacities, so a reused set-up counts what it keeps).
 std::size_t view_setup_bytes(const ViewSetup& view);
 
-// Parallel over vertices and faces. Requires fewer than 2^29 faces. With `empty` active, the
-// faces are those of the visible region: a face with no visible cell is left empty (never
-// projected), and a face between a visible and an invisible cell is a boundary face, oriented
-// outward from its visible cell.
+// Parallel over vertices and cells. Requires fewer than 2^29 faces. With `empty` active, the
+// faces are those of the visible region: a face with no visible cell is never drawn, and a face
+// between a visible and an invisible cell is a boundary face, oriented outward from its visible
+// cell. `scene`, `topo` and `empty` must outlive the set-up (it points into them).
 ViewSetup make_view_setup(const Scene& scene, const MeshTopology& topo, const Camera& camera,
                           const EmptySpace* empty = nullptr);
 // The same set-up written into `view`, reusing its arrays and `scratch`'s (every element is

@@ -18,6 +18,7 @@
 #include "zsweep/policy/list_allocator.hpp"
 #include "zsweep/policy/scheduler.hpp"
 #include "zsweep/policy/tiling.hpp"
+#include "zsweep/raster/face_setup.hpp"
 #include "zsweep/render/sweep_frame.hpp"
 #include "zsweep/sweep/sweep_key.hpp"
 #include "zsweep/sweep/tile_sweeper.hpp"
@@ -45,7 +46,7 @@ struct SweepWorker {
 
   SweepWorker(const Integrator& integrator, const FrameInputs& in, float opaque_below, std::size_t vertices,
               WorkerScratch& scratch)
-      : sweeper(blocks, integrator, in.camera, in.view.face_cells, in.view.far_faces, opaque_below),
+      : sweeper(blocks, integrator, in.camera, in.view.face_cells, opaque_below),
         keys(scratch.keys), vertex_stamp(scratch.vertex_stamp) {
     // Stamps are tile indices, which repeat from frame to frame: every one is reset.
     vertex_stamp.assign(vertices, ~0u);
@@ -120,6 +121,7 @@ class FrameSweep {
       sweep_tiles(tiles, culling, threads, t_cull);
     } else {
       BinCulling culling(in_.buffers.culling, in_.view, tiles, width(), height(), threads);
+      frame_.stats.empty_faces = culling.undrawn_faces();  // the other paths: Renderer::render
       sweep_tiles(tiles, culling, threads, t_cull);
     }
   }
@@ -169,26 +171,34 @@ class FrameSweep {
     const MeshTopology& topo = in_.topo;
     Rule rule = rule_;
     std::uint64_t vertices = 0;
+    FaceSetup face;
+    FarFaceEdges far;
     const std::size_t n_keys = me.keys.size();
     for (std::size_t k = 0; k < n_keys; ++k) {
-      // A tile's faces in depth order are scattered through the frame's arrays (hundreds of
-      // MB on SPX3): fetch the set-up of a face a few steps ahead.
+      // A tile's faces in depth order are scattered through the mesh's arrays (hundreds of MB on
+      // SPX3): fetch a face's vertex ids well ahead, and its vertices once those have arrived.
+      if (k + 2 * kFaceLookahead < n_keys) {
+        const std::uint32_t ahead = key_id(me.keys[k + 2 * kFaceLookahead]);
+        __builtin_prefetch(&topo.faces[ahead]);
+        __builtin_prefetch(&view.face_cells[ahead]);
+      }
       if (k + kFaceLookahead < n_keys) {
         const std::uint32_t ahead = key_id(me.keys[k + kFaceLookahead]);
-        __builtin_prefetch(&view.faces[ahead]);
-        __builtin_prefetch(&view.face_target[ahead]);
-        __builtin_prefetch(&topo.faces[ahead]);
+        for (VertexId v : topo.faces[ahead]) {
+          __builtin_prefetch(&view.screen[v]);
+          __builtin_prefetch(&view.vertex_target[v]);
+        }
       }
       const std::uint64_t key = me.keys[k];
       const std::uint32_t f = key_id(key);
-      const float near = key_depth(key);  // = view.face_near[f], which is never negative
-      if (rule.due(near, k, view.face_target[f])) composite_before(me.sweeper, near, composite_s);
+      const float near = key_depth(key);  // = face_near(view, f), which is never negative
+      if (rule.due(near, k, face_target(view, f))) composite_before(me.sweeper, near, composite_s);
       for (VertexId v : topo.faces[f])
         if (me.vertex_stamp[v] != tile) {
           me.vertex_stamp[v] = tile;
           ++vertices;
         }
-      me.sweeper.project(view.faces[f], near);
+      if (set_up_face(view, f, face, far)) me.sweeper.project(face, near, far);
     }
     return vertices;
   }
@@ -212,6 +222,8 @@ class FrameSweep {
     std::sort(order.begin(), order.end());
     std::vector<bool> cell_done(mesh.cell_count(), false), face_done(topo.face_count(), false);
     auto& sweeper = worker->sweeper;
+    FaceSetup face;
+    FarFaceEdges exact;
     sweeper.begin(rec.rect);
     Rule rule = rule_;
     std::uint64_t step = 0;
@@ -230,7 +242,7 @@ class FrameSweep {
           if (face_done[f]) continue;
           face_done[f] = true;
           if (view.face_cells[f][0] == kNoCell) continue;  // empty space: not projected at all
-          if (!view.faces[f].empty()) sweeper.project(view.faces[f], view.face_near[f]);
+          if (set_up_face(view, f, face, exact)) sweeper.project(face, face_near(view, f), exact);
           else ++sweeper.counts().faces_projected;
         }
       }

@@ -1,5 +1,7 @@
 #include "zsweep/render/renderer.hpp"
 
+#include "zsweep/raster/face_setup.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -62,7 +64,6 @@ void Renderer::render(const Camera& camera, const RenderOptions& options, Frame&
   make_view_setup(scene_, topo_, camera, &empty, view_, view_scratch_);
   frame.stats.view_setup_s = seconds_since(t_view);
   frame.stats.setup_s = seconds_since(t0);
-  frame.stats.empty_faces = view_.empty_faces;
   frame.stats.cells_skipped = empty.cells_skipped;
   frame.stats.cells_merged = empty.cells_merged;
   frame.stats.faces_skipped = empty.faces_skipped;
@@ -70,6 +71,9 @@ void Renderer::render(const Camera& camera, const RenderOptions& options, Frame&
   std::visit([&](const auto& integrator) { sweep_frame(in, integrator, frame); },
              make_integrator(scene_.tf, frame.stats.optics.spec));
   frame.stats.total_s = seconds_since(t0);
+  // Binning finds the undrawn faces on its way; the other paths never look at every face.
+  if (options.algorithm == Algorithm::Original || options.culling == Culling::Octree)
+    frame.stats.empty_faces = count_undrawn_faces(view_);
   ++frames_;
 }
 

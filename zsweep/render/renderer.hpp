@@ -27,8 +27,8 @@ namespace zs {
 
 // Bytes a Renderer holds, by component (capacities: what its next frame reuses).
 struct RendererMemory {
-  std::size_t view_setup = 0;    // screen vertices, face set-ups, depths, targets, far faces
-  std::size_t setup_scratch = 0; // per-vertex scalars and farthest depths, per-face farthest depth
+  std::size_t view_setup = 0;    // per vertex: screen position, scalar, target depth
+  std::size_t setup_scratch = 0; // per cell: farthest vertex depth
   std::size_t empty_space = 0;   // the visible region's face cells
   std::size_t bins = 0;          // the bins and their cursors
   std::size_t culling_scratch = 0;  // per-worker radix buffers and octree stamps

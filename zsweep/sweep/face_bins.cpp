@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "zsweep/core/worker_pool.hpp"
+#include "zsweep/raster/face_setup.hpp"
 #include "zsweep/sweep/sweep_key.hpp"
 
 namespace zs {
@@ -61,26 +62,33 @@ FaceBins bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, i
   return bins;
 }
 
-void bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins,
-               std::vector<std::uint64_t>& count) {
+std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins,
+                      std::vector<std::uint64_t>& count) {
   const TileLocator loc(tiles, width, height);
   const PixelRect screen{0, 0, width, height};
-  const std::size_t nf = view.faces.size(), nt = tiles.size();
+  const std::size_t nf = view.face_count, nt = tiles.size();
   // A parallel counting sort over fixed chunks of faces: chunk c writes its faces of tile t
   // after those of chunks < c, so each bin lists its faces in id order, as one pass would.
   constexpr std::size_t kChunkFaces = 1 << 16;
   const std::size_t chunks = std::max<std::size_t>(1, (nf + kChunkFaces - 1) / kChunkFaces);
   count.assign(chunks * nt, 0);  // then each chunk's write cursor per tile
+  // Each face's corners are read from the view twice (count, then place): cheaper than a
+  // per-face array of bounds, which would cost what the set-ups it replaced did.
+  std::vector<std::size_t> undrawn(chunks, 0);
   auto each_face_tile = [&](std::size_t c, std::vector<std::uint32_t>& stamp, auto&& emit) {
     for (std::size_t f = c * kChunkFaces, end = std::min(nf, f + kChunkFaces); f < end; ++f) {
-      const FaceSetup& fs = view.faces[f];
-      if (fs.empty()) continue;
-      const PixelRect r = face_pixel_bounds(fs, screen);
+      if (view.face_cells[f][0] == kNoCell) continue;
+      const FaceBox box(view, static_cast<FaceId>(f));
+      if (!box.drawn) {
+        ++undrawn[c];
+        continue;
+      }
+      const PixelRect r = face_pixel_bounds(box.X, box.Y, screen);
       if (r.empty()) continue;
       loc.for_each_cell(r, [&](std::uint32_t t) {
         if (stamp[t] == f) return;  // an adaptive tile spans several cells
         stamp[t] = static_cast<std::uint32_t>(f);
-        emit(t, static_cast<std::uint32_t>(f));
+        emit(t, static_cast<std::uint32_t>(f), box);
       });
     }
   };
@@ -92,7 +100,7 @@ void bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int w
   };
   for_each_chunk([&](std::size_t c, std::vector<std::uint32_t>& stamp) {
     std::uint64_t* mine = &count[c * nt];
-    each_face_tile(c, stamp, [&](std::uint32_t t, std::uint32_t) { ++mine[t]; });
+    each_face_tile(c, stamp, [&](std::uint32_t t, std::uint32_t, const FaceBox&) { ++mine[t]; });
   });
   bins.offsets.assign(nt + 1, 0);
   std::uint64_t at = 0;
@@ -113,9 +121,13 @@ void bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int w
   bins.items.resize(at);
   for_each_chunk([&](std::size_t c, std::vector<std::uint32_t>& stamp) {
     std::uint64_t* cursor = &count[c * nt];
-    each_face_tile(c, stamp,
-                   [&](std::uint32_t t, std::uint32_t f) { bins.items[cursor[t]++] = depth_key(view.face_near[f], f); });
+    each_face_tile(c, stamp, [&](std::uint32_t t, std::uint32_t f, const FaceBox& box) {
+      bins.items[cursor[t]++] = depth_key(box.near, f);
+    });
   });
+  std::size_t total = 0;
+  for (std::size_t n : undrawn) total += n / 2;  // each pass counted them
+  return total;
 }
 
 }  // namespace zs

@@ -1,4 +1,4 @@
-// Screen-bin culling: each set-up face is listed under every tile its snapped pixel bounds
+// Screen-bin culling: each drawn face is listed under every tile its snapped pixel bounds
 // meet, once per frame. A face covering a tile pixel is always listed (the bounds are exact).
 #pragma once
 
@@ -8,6 +8,7 @@
 #include "zsweep/core/big_vector.hpp"
 #include "zsweep/core/csr.hpp"
 #include "zsweep/raster/face_raster.hpp"
+#include "zsweep/raster/pixel_rect.hpp"
 #include "zsweep/raster/view_setup.hpp"
 
 namespace zs {
@@ -21,7 +22,8 @@ using FaceBins = BasicCsr<BigVector<std::uint64_t>>;
 FaceBins bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height);
 // The same bins written into `bins`, reusing its arrays and `cursors` (the counting sort's
 // per-chunk, per-tile counters): a Renderer's frames after the first allocate nothing here.
-void bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins,
+// Returns how many faces with a visible side are not drawn (count_undrawn_faces).
+std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins,
                std::vector<std::uint64_t>& cursors);
 
 }  // namespace zs

@@ -32,14 +32,12 @@ class TileSweeper {
   // Early ray termination: a pixel whose transmittance has fallen to `opaque_below` or less
   // takes no more entries and integrates nothing more (0: never).
   // `face_cells`: the two cells of each face (MeshTopology::face_cells), to order coincident faces.
-  // `far_faces`: the frame's exact edges of faces beyond the guard band.
   TileSweeper(Blocks& blocks, const Integrator& integrator, const Camera& camera,
-              const std::array<CellId, 2>* face_cells, const FarFaces& far_faces, float opaque_below = 0)
+              const std::array<CellId, 2>* face_cells, float opaque_below = 0)
       : blocks_(blocks),
         integrator_(integrator),
         camera_(camera),
         face_cells_(face_cells),
-        far_faces_(far_faces),
         opaque_below_(opaque_below) {}
 
   void begin(const PixelRect& rect) {
@@ -63,8 +61,9 @@ class TileSweeper {
 
   // `near` is the depth of the face's nearest vertex. Plane extrapolation at a snapped pixel
   // centre can fall slightly nearer; clamping keeps every entry behind the sweep front, so
-  // no compositing pass can already have passed it, whatever the tiling.
-  void project(const FaceSetup& face, float near) {
+  // no compositing pass can already have passed it, whatever the tiling. `far`: the face's exact
+  // edges where it is tagged kFarFace.
+  void project(const FaceSetup& face, float near, const FarFaceEdges& far) {
     ++counts_.faces_projected;
     const std::uint32_t tag = face.tag;
     const FacePlanes<Orthographic> planes(face);
@@ -86,7 +85,7 @@ class TileSweeper {
             insert(lists, p, fs, tag);
           }
         },
-        &far_faces_);
+        far);
   }
 
   // Composites every segment whose back entry lies strictly nearer than `depth`: no face
@@ -342,7 +341,6 @@ class TileSweeper {
   const Integrator& integrator_;
   const Camera& camera_;
   const std::array<CellId, 2>* face_cells_;
-  const FarFaces& far_faces_;
   float opaque_below_;
   PixelRect rect_;
   std::vector<PixelEntry*> block_;     // each pixel's list, nearest first

@@ -1,0 +1,118 @@
+// A face's set-up, formed from the frame's per-vertex view wherever it is needed: its snapped
+// corners and pixel bounds (culling, tiling) and its full FaceSetup (the sweep). Every function
+// reads only the view and the mesh, so a face sets up to the same bits in every tile, thread and
+// process that sweeps it.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <utility>
+
+#include "zsweep/raster/face_raster.hpp"
+#include "zsweep/raster/fixed_point.hpp"
+#include "zsweep/raster/pixel_rect.hpp"
+#include "zsweep/raster/view_setup.hpp"
+
+namespace zs {
+
+// A face's three corners on screen, in the order given, snapped (clamped to the guard band).
+struct FaceCorners {
+  Vec3 p[3];
+  std::int32_t X[3], Y[3];
+  bool far;  // a corner beyond the guard band: coverage needs FarFaceEdges
+
+  FaceCorners(const ViewSetup& view, const std::array<VertexId, 3>& v) {
+    for (int i = 0; i < 3; ++i) {
+      p[i] = view.screen[v[i]];
+      X[i] = snap(p[i].x);
+      Y[i] = snap(p[i].y);
+    }
+    far = beyond_guard(p[0].x) || beyond_guard(p[1].x) || beyond_guard(p[2].x) || beyond_guard(p[0].y) ||
+          beyond_guard(p[1].y) || beyond_guard(p[2].y);
+  }
+  // The corners snapped without the guard band's clamp (up to ±2^40 pixels).
+  void far_coordinates(std::int64_t (&FX)[3], std::int64_t (&FY)[3]) const {
+    for (int i = 0; i < 3; ++i) {
+      FX[i] = snap_far(p[i].x);
+      FY[i] = snap_far(p[i].y);
+    }
+  }
+  // Sign of twice the snapped area (the exact one for far faces): > 0 clockwise on screen.
+  int orientation() const {
+    if (far) [[unlikely]] {
+      std::int64_t FX[3], FY[3];
+      far_coordinates(FX, FY);
+      const Int128 a = Int128(FX[1] - FX[0]) * (FY[2] - FY[0]) - Int128(FY[1] - FY[0]) * (FX[2] - FX[0]);
+      return (a > 0) - (a < 0);
+    }
+    const std::int64_t a = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
+    return (a > 0) - (a < 0);
+  }
+  bool off_screen(int width, int height) const {
+    return std::max({p[0].x, p[1].x, p[2].x}) < 0 || std::min({p[0].x, p[1].x, p[2].x}) > width ||
+           std::max({p[0].y, p[1].y, p[2].y}) < 0 || std::min({p[0].y, p[1].y, p[2].y}) > height;
+  }
+};
+
+// Depth of the nearest of three vertices, never negative (a face's sweep key). Rounding to float
+// is monotonic: this is the nearest depth in double, rounded.
+inline float nearest_depth(const ViewSetup& view, const std::array<VertexId, 3>& v) {
+  return std::max(0.0f, std::min({view.snapped[v[0]].depth, view.snapped[v[1]].depth, view.snapped[v[2]].depth}));
+}
+
+// Face f as culling and tiling see it, from the view's snapped vertices alone (the full set-up's
+// doubles are read only for a face beyond the guard band): whether it is drawn at all — it has a
+// visible side, a snapped area and a corner on screen, as set_up_face decides it — its snapped
+// corners and its sweep key.
+struct FaceBox {
+  std::int32_t X[3], Y[3];
+  float near;
+  bool drawn;
+
+  FaceBox(const ViewSetup& view, FaceId f) {
+    if (view.face_cells[f][0] == kNoCell) {
+      drawn = false;
+      return;
+    }
+    const std::array<VertexId, 3>& v = view.topo->faces[f];
+    std::uint32_t all = ~0u, any = 0;
+    for (int i = 0; i < 3; ++i) {
+      const SnappedVertex& s = view.snapped[v[i]];
+      X[i] = s.X;
+      Y[i] = s.Y;
+      all &= s.code;
+      any |= s.code;
+    }
+    near = nearest_depth(view, v);
+    const int orientation = (any & SnappedVertex::kBeyondGuard) ? FaceCorners(view, v).orientation()
+                                                                 : sign(area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]));
+    drawn = orientation != 0 && !(all & SnappedVertex::kOffScreen);
+  }
+
+ private:
+  static int sign(std::int64_t a) { return (a > 0) - (a < 0); }
+};
+
+// Depth of face f's nearest vertex (its sweep key).
+inline float face_near(const ViewSetup& view, FaceId f) { return nearest_depth(view, view.topo->faces[f]); }
+
+// The target z when face f is swept: that of its leading vertex (the nearest; the lowest id
+// of the mesh's ascending face order on ties).
+inline float face_target(const ViewSetup& view, FaceId f) {
+  const std::array<VertexId, 3>& v = view.topo->faces[f];
+  VertexId lead = v[0];
+  for (VertexId u : v)
+    if (view.screen[u].z < view.screen[lead].z) lead = u;
+  return view.vertex_target[lead];
+}
+
+// The full set-up of a drawn face (false where face_drawn is false): corners ordered clockwise
+// on screen (a boundary face's first outward from its visible cell, so the order says whether the
+// ray enters or leaves), planes about the snapped corner 0, flags; `far` filled for kFarFace.
+bool set_up_face(const ViewSetup& view, FaceId f, FaceSetup& out, FarFaceEdges& far);
+
+// Faces with a visible side that are not drawn (zero snapped area or off screen), in parallel.
+std::size_t count_undrawn_faces(const ViewSetup& view);
+
+}  // namespace zs
