@@ -1,6 +1,7 @@
 #include "zsweep/mesh/mesh_topology.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 
 #include "zsweep/core/worker_pool.hpp"
@@ -12,11 +13,12 @@ namespace {
 struct FaceUse {
   VertexId mid, hi;
   std::uint32_t cell_local;
-  bool same_face(const FaceUse& o) const { return mid == o.mid && hi == o.hi; }
+  // (mid, hi) as one integer: one comparison decides nearly every pair of a bucket's sort.
+  std::uint64_t face() const { return std::uint64_t(mid) << 32 | hi; }
+  bool same_face(const FaceUse& o) const { return face() == o.face(); }
   bool operator<(const FaceUse& o) const {
-    if (mid != o.mid) return mid < o.mid;
-    if (hi != o.hi) return hi < o.hi;
-    return cell_local < o.cell_local;
+    const std::uint64_t a = face(), b = o.face();
+    return a != b ? a < b : cell_local < o.cell_local;
   }
 };
 
@@ -105,17 +107,31 @@ std::vector<std::uint64_t> exclusive_prefix(const std::vector<std::uint64_t>& co
   return off;
 }
 
-// Inverts a list of (row → item) pairs into a CSR whose rows are sorted ascending, because
-// items are visited in ascending order.
-template <class ForEachPair>
-Csr invert(std::size_t rows, ForEachPair&& for_each_pair) {
-  Csr csr;
-  std::vector<std::uint64_t> count(rows, 0);
-  for_each_pair([&](std::uint32_t row, std::uint32_t) { ++count[row]; });
+// One more in slot `at`, returning the count before it: the parallel counting sorts below count
+// and place with relaxed atomic increments; where an item lands inside its row is then up to
+// the threads, and each row is sorted afterwards.
+std::uint64_t bump(std::uint64_t& at) { return std::atomic_ref<std::uint64_t>(at).fetch_add(1, std::memory_order_relaxed); }
+
+// The vertex → cell use sets, each row sorted ascending.
+UseSets cell_use_sets(const TetMesh& mesh) {
+  const std::size_t nv = mesh.vertex_count(), nc = mesh.cell_count();
+  UseSets csr;
+  std::vector<std::uint64_t> count(nv, 0);
+  parallel_for(0, nc, 16384, [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c)
+      for (VertexId v : mesh.tets[c]) bump(count[v]);
+  });
   csr.offsets = exclusive_prefix(count);
   csr.items.resize(csr.offsets.back());
-  std::vector<std::uint64_t> cursor(csr.offsets.begin(), csr.offsets.end() - 1);
-  for_each_pair([&](std::uint32_t row, std::uint32_t item) { csr.items[cursor[row]++] = item; });
+  std::copy(csr.offsets.begin(), csr.offsets.end() - 1, count.begin());  // now each row's cursor
+  parallel_for(0, nc, 16384, [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c)
+      for (VertexId v : mesh.tets[c]) csr.items[bump(count[v])] = static_cast<std::uint32_t>(c);
+  });
+  parallel_for(0, nv, 4096, [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v)
+      std::sort(csr.items.begin() + csr.offsets[v], csr.items.begin() + csr.offsets[v + 1]);
+  });
   return csr;
 }
 
@@ -138,22 +154,25 @@ MeshTopology build_topology(const TetMesh& mesh) {
   const std::size_t nc = mesh.cell_count();
   MeshTopology topo;
 
-  // 1. Bucket the 4·nc face occurrences by their smallest vertex (counting sort).
+  // 1. Bucket the 4·nc face occurrences by their smallest vertex (a parallel counting sort).
   std::vector<std::uint64_t> count(nv, 0);
-  for (const Tet& t : mesh.tets)
-    for (int k = 0; k < 4; ++k) ++count[sorted_face(t, k)[0]];
+  parallel_for(0, nc, 16384, [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c)
+      for (int k = 0; k < 4; ++k) bump(count[sorted_face(mesh.tets[c], k)[0]]);
+  });
   const std::vector<std::uint64_t> bucket = exclusive_prefix(count);
-  std::vector<FaceUse> uses(bucket.back());
-  {
-    std::vector<std::uint64_t> cursor(bucket.begin(), bucket.end() - 1);
-    for (std::size_t c = 0; c < nc; ++c)
+  BigVector<FaceUse> uses(bucket.back());
+  std::copy(bucket.begin(), bucket.end() - 1, count.begin());  // now each bucket's cursor
+  parallel_for(0, nc, 16384, [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c)
       for (int k = 0; k < 4; ++k) {
         const auto f = sorted_face(mesh.tets[c], k);
-        uses[cursor[f[0]]++] = {f[1], f[2], static_cast<std::uint32_t>(c * 4 + k)};
+        uses[bump(count[f[0]])] = {f[1], f[2], static_cast<std::uint32_t>(c * 4 + k)};
       }
-  }
+  });
 
-  // 2. Sort each bucket and count its distinct faces, in parallel.
+  // 2. Sort each bucket (cell_local breaks every tie, so the order no longer depends on the
+  // threads) and count its distinct faces, in parallel.
   std::vector<std::uint64_t> unique(nv, 0);
   parallel_for(0, nv, 4096, [&](const auto& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
@@ -169,37 +188,45 @@ MeshTopology build_topology(const TetMesh& mesh) {
   const std::vector<std::uint64_t> first_face = exclusive_prefix(unique);
   const std::size_t nf = first_face.back();
 
-  // 3. Number the faces in bucket order and record their cells.
+  // 3. Number the faces in bucket order and record their cells: a face's uses are adjacent in
+  // its bucket, so how many cells share it is known when its run ends.
   topo.faces.resize(nf);
-  topo.face_cells.assign(nf, {kNoCell, kNoCell});
+  topo.face_cells.resize(nf);
   topo.cell_faces.resize(nc);
-  std::vector<std::uint32_t> sharing(nf, 0);
+  std::atomic<std::size_t> boundary{0}, nonmanifold{0};
   parallel_for(0, nv, 4096, [&](const auto& r) {
+    std::size_t my_boundary = 0, my_nonmanifold = 0;
+    auto close_face = [&](int sharing) {
+      my_boundary += sharing == 1;
+      my_nonmanifold += sharing > 2;
+    };
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
       std::uint64_t f = first_face[v] - 1;
+      int sharing = 0;
       for (std::uint64_t i = bucket[v]; i < bucket[v + 1]; ++i) {
         const FaceUse& u = uses[i];
         if (i == bucket[v] || !u.same_face(uses[i - 1])) {
+          if (i != bucket[v]) close_face(sharing);
           ++f;
           topo.faces[f] = {static_cast<VertexId>(v), u.mid, u.hi};
+          topo.face_cells[f] = {kNoCell, kNoCell};
+          sharing = 0;
         }
         const CellId cell = u.cell_local / 4;
-        if (sharing[f] < 2) topo.face_cells[f][sharing[f]] = cell;
-        ++sharing[f];
+        if (sharing < 2) topo.face_cells[f][sharing] = cell;
+        ++sharing;
         topo.cell_faces[cell][u.cell_local % 4] = static_cast<FaceId>(f);
       }
+      if (bucket[v + 1] != bucket[v]) close_face(sharing);
     }
+    boundary += my_boundary;
+    nonmanifold += my_nonmanifold;
   });
-  for (std::size_t f = 0; f < nf; ++f) {
-    if (sharing[f] == 1) ++topo.boundary_faces;
-    if (sharing[f] > 2) ++topo.nonmanifold_faces;
-  }
+  topo.boundary_faces = boundary.load();
+  topo.nonmanifold_faces = nonmanifold.load();
 
   // 4. Use sets.
-  topo.vertex_cells = invert(nv, [&](auto&& emit) {
-    for (std::size_t c = 0; c < nc; ++c)
-      for (VertexId v : mesh.tets[c]) emit(v, static_cast<std::uint32_t>(c));
-  });
+  topo.vertex_cells = cell_use_sets(mesh);
   topo.cell_orientation = orient_cells(mesh, topo);
   return topo;
 }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "zsweep/core/big_vector.hpp"
 #include "zsweep/core/csr.hpp"
 #include "zsweep/mesh/tet_mesh.hpp"
 
@@ -15,17 +16,20 @@ namespace zs {
 using FaceId = std::uint32_t;
 inline constexpr CellId kNoCell = std::numeric_limits<CellId>::max();
 
+// Use sets: millions of rows on a large mesh, filled in parallel (BigVector: never zeroed first).
+using UseSets = BasicCsr<BigVector<std::uint32_t>>;
+
 struct MeshTopology {
   // Vertex ids of each face, ascending; faces are numbered in lexicographic order of these.
-  std::vector<std::array<VertexId, 3>> faces;
+  BigVector<std::array<VertexId, 3>> faces;
   // The cells on either side; cells[1] == kNoCell marks a boundary face.
-  std::vector<std::array<CellId, 2>> face_cells;
+  BigVector<std::array<CellId, 2>> face_cells;
   // cell_faces[c][k] is the face of cell c opposite its local vertex k.
-  std::vector<std::array<FaceId, 4>> cell_faces;
+  BigVector<std::array<FaceId, 4>> cell_faces;
   // Cell use set of each vertex (ascending cell ids). A vertex's face use set is not kept: its
   // faces are those of its cells, and what the sweeps need of it (the farthest vertex) is the
   // same over either set.
-  Csr vertex_cells;
+  UseSets vertex_cells;
   // +1 or -1: the sign of each cell's volume, so its faces can be ordered outward. A
   // zero-volume cell has no sign of its own; it takes the one that orients it consistently
   // with a neighbour that has volume (through chains of zero-volume cells), so a flat cell on
@@ -41,8 +45,9 @@ struct MeshTopology {
   std::array<VertexId, 3> outward_face(const TetMesh& mesh, CellId c, int k) const;
 };
 
-// Linear-time in the mesh size: faces are bucketed by their smallest vertex, then each small
-// bucket is sorted. Requires a mesh that passed check_mesh.
+// Linear-time in the mesh size and parallel: faces are bucketed by their smallest vertex, then
+// each small bucket is sorted; the result does not depend on the thread count. Requires a mesh
+// that passed check_mesh.
 MeshTopology build_topology(const TetMesh& mesh);
 
 }  // namespace zs
