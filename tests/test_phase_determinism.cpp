@@ -53,8 +53,7 @@ Phases run_phases(int workers) {
   std::vector<PixelRect> tiles;
   for (int y = 0; y < 72; y += 9)
     for (int x = 0; x < 80; x += 10) tiles.push_back({x, y, x + 10, y + 9});
-  std::vector<std::uint64_t> cursors;
-  p.undrawn = bin_faces(p.view, tiles, 80, 72, p.bins, cursors);
+  p.undrawn = bin_faces(p.view, tiles, 80, 72, p.bins);
   REQUIRE(p.undrawn == count_undrawn_faces(p.view));
   return p;
 }
@@ -69,7 +68,7 @@ bool same_bytes(const A& a, const B& b) {
 TEST_CASE("the set-up phases give identical arrays on every worker count", "[renderer][determinism]") {
   const Phases one = run_phases(1);
   REQUIRE(one.empty.cells_skipped > 0);
-  REQUIRE(one.bins.items.size() > one.view.face_count / 4);
+  REQUIRE(one.bins.size() > one.view.face_count / 4);
   REQUIRE(one.undrawn > 0);
   for (int workers : {2, 3}) {
     INFO("workers " << workers);
@@ -90,7 +89,12 @@ TEST_CASE("the set-up phases give identical arrays on every worker count", "[ren
     REQUIRE(same_bytes(p.view.scalar, one.view.scalar));
     REQUIRE(same_bytes(p.view.vertex_target, one.view.vertex_target));
     REQUIRE(p.undrawn == one.undrawn);
-    REQUIRE(p.bins.offsets == one.bins.offsets);
-    REQUIRE(same_bytes(p.bins.items, one.bins.items));
+    REQUIRE(p.bins.tiles == one.bins.tiles);
+    for (std::size_t t = 0; t < one.bins.tiles; ++t) {
+      std::vector<std::uint64_t> mine, theirs;
+      p.bins.append_tile(t, mine);
+      one.bins.append_tile(t, theirs);
+      REQUIRE(mine == theirs);
+    }
   }
 }

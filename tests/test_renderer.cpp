@@ -145,6 +145,6 @@ TEST_CASE("renderer memory by component adds up to the sizes the mesh implies", 
   // The bins list every candidate of every tile once: their items are the sum over tiles.
   std::size_t listed = 0;
   for (const TileRecord& t : f.tiles) listed += t.candidate_faces;
-  REQUIRE(m.bins >= (listed + f.tiles.size() + 1) * sizeof(std::uint64_t));
+  REQUIRE(m.bins >= listed * sizeof(std::uint64_t));
   REQUIRE(m.total() == m.view_setup + m.setup_scratch + m.empty_space + m.bins + m.culling_scratch + m.workers);
 }

@@ -9,7 +9,7 @@
 namespace zs {
 
 std::size_t CullingBuffers::bin_bytes() const {
-  return (bins.offsets.capacity() + bins.items.capacity() + bin_cursors.capacity()) * sizeof(std::uint64_t);
+  return bins.bytes();
 }
 
 std::size_t CullingBuffers::scratch_bytes() const {
@@ -22,13 +22,13 @@ std::size_t CullingBuffers::scratch_bytes() const {
 BinCulling::BinCulling(CullingBuffers& buffers, const ViewSetup& view, const std::vector<PixelRect>& tiles, int width,
                        int height, int workers)
     : bins_(buffers.bins), scratch_(buffers.radix_scratch) {
-  undrawn_ = bin_faces(view, tiles, width, height, buffers.bins, buffers.bin_cursors);
+  undrawn_ = bin_faces(view, tiles, width, height, buffers.bins);
   if (scratch_.size() < static_cast<std::size_t>(workers)) scratch_.resize(workers);
 }
 
 void BinCulling::collect(int worker, std::size_t tile, std::vector<std::uint64_t>& keys) {
-  const std::span<const std::uint64_t> row = bins_.row(tile);
-  keys.assign(row.begin(), row.end());
+  keys.clear();
+  bins_.append_tile(tile, keys);
   radix_sort_by_high_word(keys, scratch_[worker].value);  // a bin lists its faces in id order
 }
 

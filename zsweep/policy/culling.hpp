@@ -30,10 +30,9 @@ concept TileCulling = requires(C& c, int worker, std::size_t tile, std::vector<s
 // What the culling policies keep between frames when a Renderer owns them.
 struct CullingBuffers {
   FaceBins bins;
-  std::vector<std::uint64_t> bin_cursors;
   std::vector<OwnLine<std::vector<std::uint64_t>>> radix_scratch;  // per worker
   std::vector<OwnLine<std::vector<std::uint32_t>>> face_stamp;     // per worker (octree)
-  std::size_t bin_bytes() const;      // bins and cursors: sized by the view's faces and tiles
+  std::size_t bin_bytes() const;      // the bins: sized by the view's faces and tiles
   std::size_t scratch_bytes() const;  // per-worker radix buffers and stamps
   std::size_t bytes() const { return bin_bytes() + scratch_bytes(); }
 };

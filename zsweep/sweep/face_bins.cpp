@@ -1,6 +1,7 @@
 #include "zsweep/sweep/face_bins.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "zsweep/core/worker_pool.hpp"
 #include "zsweep/raster/face_setup.hpp"
@@ -55,78 +56,66 @@ struct TileLocator {
 
 }  // namespace
 
-FaceBins bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height) {
-  FaceBins bins;
-  std::vector<std::uint64_t> cursors;
-  bin_faces(view, tiles, width, height, bins, cursors);
-  return bins;
+std::size_t FaceBins::size() const {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < chunks; ++c) n += chunk_offsets[c * (tiles + 1) + tiles];
+  return n;
 }
 
-std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins,
-                      std::vector<std::uint64_t>& count) {
+std::size_t FaceBins::bytes() const {
+  std::size_t b = chunk_offsets.capacity() * sizeof(std::uint32_t);
+  for (const auto& k : chunk_keys) b += k.capacity() * sizeof(std::uint64_t);
+  return b;
+}
+
+std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins) {
   const TileLocator loc(tiles, width, height);
   const PixelRect screen{0, 0, width, height};
   const std::size_t nf = view.face_count, nt = tiles.size();
-  // A parallel counting sort over fixed chunks of faces: chunk c writes its faces of tile t
-  // after those of chunks < c, so each bin lists its faces in id order, as one pass would.
-  constexpr std::size_t kChunkFaces = 1 << 16;
-  const std::size_t chunks = std::max<std::size_t>(1, (nf + kChunkFaces - 1) / kChunkFaces);
-  count.assign(chunks * nt, 0);  // then each chunk's write cursor per tile
-  // Each face's corners are read from the view twice (count, then place): cheaper than a
-  // per-face array of bounds, which would cost what the set-ups it replaced did.
+  constexpr std::size_t kChunkFaces = FaceBins::kChunkFaces;
+  const std::size_t chunks = (nf + kChunkFaces - 1) / kChunkFaces;
+  bins.tiles = nt;
+  bins.chunks = chunks;
+  if (bins.chunk_keys.size() < chunks) bins.chunk_keys.resize(chunks);
+  bins.chunk_offsets.resize(chunks * (nt + 1));
   std::vector<std::size_t> undrawn(chunks, 0);
-  auto each_face_tile = [&](std::size_t c, std::vector<std::uint32_t>& stamp, auto&& emit) {
-    for (std::size_t f = c * kChunkFaces, end = std::min(nf, f + kChunkFaces); f < end; ++f) {
-      if (view.face_cells[f][0] == kNoCell) continue;
-      const FaceBox box(view, static_cast<FaceId>(f));
-      if (!box.drawn) {
-        ++undrawn[c];
-        continue;
+  parallel_for(0, chunks, 1, [&](const auto& range) {
+    struct Listed {
+      std::uint32_t tile;
+      std::uint64_t key;
+    };
+    std::vector<Listed> listed;
+    std::vector<std::uint32_t> stamp(nt, ~0u), count(nt + 1);
+    for (std::size_t c = range.begin(); c != range.end(); ++c) {
+      listed.clear();
+      for (std::size_t f = c * kChunkFaces, end = std::min(nf, f + kChunkFaces); f < end; ++f) {
+        if (view.face_cells[f][0] == kNoCell) continue;
+        const FaceBox box(view, static_cast<FaceId>(f));
+        if (!box.drawn) {
+          ++undrawn[c];
+          continue;
+        }
+        const PixelRect r = face_pixel_bounds(box.X, box.Y, screen);
+        if (r.empty()) continue;
+        const std::uint64_t key = depth_key(box.near, static_cast<std::uint32_t>(f));
+        loc.for_each_cell(r, [&](std::uint32_t t) {
+          if (stamp[t] == f) return;  // an adaptive tile spans several cells
+          stamp[t] = static_cast<std::uint32_t>(f);
+          listed.push_back({t, key});
+        });
       }
-      const PixelRect r = face_pixel_bounds(box.X, box.Y, screen);
-      if (r.empty()) continue;
-      loc.for_each_cell(r, [&](std::uint32_t t) {
-        if (stamp[t] == f) return;  // an adaptive tile spans several cells
-        stamp[t] = static_cast<std::uint32_t>(f);
-        emit(t, static_cast<std::uint32_t>(f), box);
-      });
+      // The chunk's keys by tile, in the order listed (ascending id): a counting sort.
+      std::fill(count.begin(), count.end(), 0u);
+      for (const Listed& l : listed) ++count[l.tile + 1];
+      for (std::size_t t = 0; t < nt; ++t) count[t + 1] += count[t];
+      std::copy(count.begin(), count.end(), bins.chunk_offsets.begin() + static_cast<std::ptrdiff_t>(c * (nt + 1)));
+      BigVector<std::uint64_t>& keys = bins.chunk_keys[c];
+      keys.resize(listed.size());
+      for (const Listed& l : listed) keys[count[l.tile]++] = l.key;
     }
-  };
-  auto for_each_chunk = [&](auto&& pass) {
-    parallel_for(0, chunks, 1, [&](const auto& range) {
-      std::vector<std::uint32_t> stamp(nt, ~0u);
-      for (std::size_t c = range.begin(); c != range.end(); ++c) pass(c, stamp);
-    });
-  };
-  for_each_chunk([&](std::size_t c, std::vector<std::uint32_t>& stamp) {
-    std::uint64_t* mine = &count[c * nt];
-    each_face_tile(c, stamp, [&](std::uint32_t t, std::uint32_t, const FaceBox&) { ++mine[t]; });
-  });
-  bins.offsets.assign(nt + 1, 0);
-  std::uint64_t at = 0;
-  for (std::size_t t = 0; t < nt; ++t) {
-    for (std::size_t c = 0; c < chunks; ++c) {
-      const std::uint64_t n = count[c * nt + t];
-      count[c * nt + t] = at;
-      at += n;
-    }
-    bins.offsets[t + 1] = at;
-  }
-  // Every item is rewritten below: a reused array that must grow is replaced, not copied, and
-  // sized exactly, so a turntable's bins hold its largest view once rather than twice.
-  if (bins.items.capacity() < at) {
-    decltype(bins.items)().swap(bins.items);
-    bins.items.reserve(at);
-  }
-  bins.items.resize(at);
-  for_each_chunk([&](std::size_t c, std::vector<std::uint32_t>& stamp) {
-    std::uint64_t* cursor = &count[c * nt];
-    each_face_tile(c, stamp, [&](std::uint32_t t, std::uint32_t f, const FaceBox& box) {
-      bins.items[cursor[t]++] = depth_key(box.near, f);
-    });
   });
   std::size_t total = 0;
-  for (std::size_t n : undrawn) total += n / 2;  // each pass counted them
+  for (std::size_t n : undrawn) total += n;
   return total;
 }
 

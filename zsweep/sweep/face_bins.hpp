@@ -6,24 +6,38 @@
 #include <vector>
 
 #include "zsweep/core/big_vector.hpp"
-#include "zsweep/core/csr.hpp"
 #include "zsweep/raster/face_raster.hpp"
 #include "zsweep/raster/pixel_rect.hpp"
 #include "zsweep/raster/view_setup.hpp"
 
 namespace zs {
 
-// Row t: tile t's faces as sweep keys (depth_key of face_near and id), in ascending face id.
-// Keys rather than ids, so a tile's sweep reads its faces' depths from one contiguous row
-// instead of gathering them from the frame's arrays; unzeroed, every key is written.
-using FaceBins = BasicCsr<BigVector<std::uint64_t>>;
+// The faces of each tile as sweep keys (depth_key of their nearest depth and id), held per
+// chunk of consecutive face ids: binning reads each face once, and a chunk's keys are placed by
+// tile in a buffer that stays in cache, so nothing needs every chunk counted first. Keys rather
+// than ids, so a tile's sweep reads its faces' depths from its list instead of gathering them
+// from the frame's arrays; unzeroed, every key is written.
+struct FaceBins {
+  static constexpr std::size_t kChunkFaces = std::size_t(1) << 16;
+  std::size_t tiles = 0, chunks = 0;
+  std::vector<BigVector<std::uint64_t>> chunk_keys;  // per chunk: its keys by tile, ascending id within
+  std::vector<std::uint32_t> chunk_offsets;          // per chunk: tiles + 1 offsets into its keys
 
-// Tiles must partition the W×H screen.
-FaceBins bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height);
-// The same bins written into `bins`, reusing its arrays and `cursors` (the counting sort's
-// per-chunk, per-tile counters): a Renderer's frames after the first allocate nothing here.
-// Returns how many faces with a visible side are not drawn (count_undrawn_faces).
-std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins,
-               std::vector<std::uint64_t>& cursors);
+  // Tile t's keys appended to `keys` in ascending face id.
+  template <class Keys>
+  void append_tile(std::size_t t, Keys& keys) const {
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const std::uint32_t* off = &chunk_offsets[c * (tiles + 1)];
+      keys.insert(keys.end(), chunk_keys[c].begin() + off[t], chunk_keys[c].begin() + off[t + 1]);
+    }
+  }
+  std::size_t size() const;   // keys over all tiles
+  std::size_t bytes() const;  // capacities
+};
+
+// Tiles must partition the W×H screen. Reuses the arrays of `bins` (a Renderer's frames after
+// the first allocate nothing here once their chunks have met their largest view). Returns how
+// many faces with a visible side are not drawn (count_undrawn_faces).
+std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins);
 
 }  // namespace zs
