@@ -8,8 +8,9 @@
 #     and the communication share of the distributed frames.
 #  2. The mesh onto both ranks: `--mesh-from each` against `root`, interleaved RUNS times.
 #  3. Simulator: the network calibrated (np 2), np 2, 3, 4 frames recorded (--threads 1,
-#     interleaved RUNS times), and `zsweep-mpi predict` set against each np's median run (the
-#     1-thread trace rendered there), with predictions for 16..1024 ranks.
+#     interleaved RUNS times with the trace's 1- and 2-thread frames of the view), and
+#     `zsweep-mpi predict` set against each np's median run (each tile's median over the rounds'
+#     traces), with predictions for 16..1024 ranks.
 # Writes the records (frame, distributed-frame, network-model, distributed-check; `zsweep
 # validate OUT` checks them) and summary.md under OUT; `uptime` before and after each part.
 # With OUT = reports/results/mpi (the committed place) it also rewrites README.md's block between the bench_mpi markers with
@@ -46,7 +47,15 @@ echo "after: $(load)" | tee -a "$out/load-overhead.txt"
 echo "== simulator: np 2..4 x 1 thread, measured and predicted"
 echo "before: $(load)" | tee "$out/load-simulator.txt"
 "${mpi[@]}" -np 2 $B/zsweep-mpi calibrate --out "$out/network.json" > /dev/null
+# The trace (1- and 2-thread frames of the view in one process) is taken in every round between
+# the distributed runs, so it sees the same machine: this one's speed drifts by tens of percent
+# within minutes, more than the 15% the check allows.
+traces=()
 for r in $(seq 1 "$runs"); do
+  for t in 1 2; do
+    $B/zsweep render "${scene[@]}" --threads "$t" --repeat "$frames" --stats "$out/trace-$t-$r.json" > /dev/null 2>&1
+  done
+  traces+=("$out/trace-1-$r.json" "$out/trace-2-$r.json")
   for np in 2 3 4; do
     "${mpi[@]}" -np "$np" $B/zsweep-mpi render "${scene[@]}" --threads 1 --repeat "$frames" --record "$out/sim-np$np-$r.json" > /dev/null
   done
@@ -59,7 +68,7 @@ for np in 2 3 4; do
   measured+=("$best")
 done
 $B/zsweep-mpi predict "${scene[@]}" --threads 1 --network "$out/network.json" --measured "$(IFS=,; echo "${measured[*]}")" \
-  --ranks 16,32,64,128,256,512,1024 --out "$out/check.json" > /dev/null
+  --trace-records "$(IFS=,; echo "${traces[*]}")" --ranks 16,32,64,128,256,512,1024 --out "$out/check.json" > /dev/null
 # 16x16 tiles leave most of 1024 ranks idle: the same predictions on 64x64 tiles (4096).
 fine=("${scene[@]}")
 for i in "${!fine[@]}"; do [ "${fine[$i]}" = 16x16 ] && fine[$i]=64x64; done

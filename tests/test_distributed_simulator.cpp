@@ -148,6 +148,39 @@ TEST_CASE("a distributed frame prediction adds the set-up, shares cores and move
   REQUIRE(shared.speed == Approx(0.5));
   REQUIRE(shared.setup_s == Approx(1));
   REQUIRE(shared.sweep_s == Approx(2));
+  // Workers that slow each other down when they share a node: the co-run speed applies to two
+  // workers on one node, not to one rank per node.
+  trace.corun_speed = 0.8;
+  const DistributedPrediction corun = predict_distributed_frame(SchedulerKind::Static, TransferModel::Gather, trace, {2, 1, 2, 2},
+                                                                 NetworkModel{});
+  REQUIRE(corun.speed == Approx(0.8));
+  REQUIRE(corun.sweep_s == Approx(2 / 0.8));
+  REQUIRE(corun.setup_s == Approx(0.5 / 0.8));
+  const DistributedPrediction apart = predict_distributed_frame(SchedulerKind::Static, TransferModel::Gather, trace, {2, 1, 1, 2},
+                                                                 NetworkModel{});
+  REQUIRE(apart.speed == Approx(1));
+  REQUIRE(apart.sweep_s == Approx(2));
+}
+
+TEST_CASE("a frame trace measures the co-run speed from a 2-thread frame of the view", "[report][simulator]") {
+  auto frame = [](int threads, std::vector<double> seconds) {
+    Frame f;
+    f.stats.threads = threads;
+    double at = 0;
+    for (double s : seconds) {
+      TileRecord r;
+      r.start_s = at;
+      r.end_s = at + s;
+      at += s;
+      f.tiles.push_back(r);
+    }
+    return f;
+  };
+  const Frame one = frame(1, {1, 2, 1});
+  REQUIRE(frame_trace(one).corun_speed == 1);
+  const Frame slower = frame(2, {1.25, 2.5, 1.25}), faster = frame(2, {0.5, 1, 0.5});
+  REQUIRE(frame_trace(one, &slower).corun_speed == Approx(0.8));
+  REQUIRE(frame_trace(one, &faster).corun_speed == 1);  // faster together: capped
 }
 
 TEST_CASE("the distributed records' kinds are known to the schema", "[report]") {

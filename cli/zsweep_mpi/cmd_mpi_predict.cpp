@@ -71,6 +71,31 @@ json prediction_json(const reports::DistributedPrediction& p, const reports::Dis
           {"efficiency", s / (static_cast<double>(p.ranks) * p.threads)}};
 }
 
+// As much of a Frame as a trace needs, from a frame record written with `zsweep render --stats`:
+// the thread count, set-up and culling times, and each tile's rectangle and span.
+Frame frame_from_record(const std::string& path, const std::string& tiling) {
+  const json rec = read_json_file(path);
+  if (rec.value("kind", "") != "frame") throw std::runtime_error(path + ": not a frame record");
+  const std::string theirs = rec.at("inputs").at("options").value("tiling", "");
+  if (theirs != tiling) throw std::runtime_error(path + ": rendered with tiling " + theirs + ", the view here has " + tiling);
+  const json& r = rec.at("results");
+  if (!r.contains("tiles")) throw std::runtime_error(path + ": no per-tile records (render it with --stats FILE)");
+  Frame f;
+  f.stats.threads = r.at("totals").at("threads").get<int>();
+  f.stats.setup_s = r.at("totals").at("setup_s").get<double>();
+  f.stats.cull_s = r.at("totals").at("cull_s").get<double>();
+  for (const json& t : r.at("tiles")) {
+    TileRecord tile;
+    const json& rect = t.at("rect");
+    tile.rect = {rect.at(0).get<int>(), rect.at(1).get<int>(), rect.at(2).get<int>(), rect.at(3).get<int>()};
+    tile.start_s = t.at("start_s").get<double>();
+    tile.end_s = t.at("end_s").get<double>();
+    tile.worker = t.at("worker").get<int>();
+    f.tiles.push_back(tile);
+  }
+  return f;
+}
+
 }  // namespace
 
 int cmd_mpi_predict(int argc, char** argv) {
@@ -88,6 +113,9 @@ int cmd_mpi_predict(int argc, char** argv) {
       .option("transfer", "HOW", "predictions: isend|gather", "isend")
       .option("measured", "FILES", "distributed-frame records (zsweep-mpi render --record) to check, comma-separated")
       .option("trace-frames", "N", "1-thread frames for the tile costs (each tile's median)", "3")
+      .option("trace-records", "FILES",
+              "instead of rendering the trace here: frame records of the view (zsweep render --stats FILE), "
+              "comma-separated pairs of a 1-thread and a 2-thread frame, e.g. taken between the measured runs")
       .option("out", "FILE", "write the distributed-check record");
   if (!args.parse(argc, argv)) return 0;
   if (!args.has("network")) throw UsageError("zsweep-mpi predict: --network FILE is required (zsweep-mpi calibrate --out FILE)");
@@ -112,19 +140,30 @@ int cmd_mpi_predict(int argc, char** argv) {
 
   const ConcurrencyScope concurrency(std::max(2, o.threads));
   const SceneSetup s = load_scene(args);
-  const MeshTopology topo = build_topology(s.dataset->mesh);
   // The tile costs: 1-thread frames (each tile's median), and a 2-thread frame for how much
-  // the set-up speeds up with threads.
+  // the set-up speeds up with threads and how much two workers slow each other down.
   std::vector<reports::FrameTrace> traces;
-  RenderOptions two = o;
-  two.threads = 2;
   const reports::LoadSnapshot before = reports::load_snapshot();
-  const Frame two_frame = render_frame(s.scene, topo, s.camera, two);
-  for (int i = 0; i < trace_frames; ++i) {
-    RenderOptions one = o;
-    one.threads = 1;
-    const Frame f = render_frame(s.scene, topo, s.camera, one);
-    traces.push_back(reports::frame_trace(f, &two_frame));
+  if (args.has("trace-records")) {
+    const std::vector<std::string> paths = split(args.str("trace-records"), ',');
+    if (paths.size() % 2 != 0) throw UsageError("zsweep-mpi predict: --trace-records takes pairs (1-thread, 2-thread)");
+    for (std::size_t i = 0; i < paths.size(); i += 2) {
+      const Frame one = frame_from_record(paths[i], o.tiling.name());
+      const Frame two = frame_from_record(paths[i + 1], o.tiling.name());
+      if (two.stats.threads != 2) throw std::runtime_error(paths[i + 1] + ": not a 2-thread frame");
+      traces.push_back(reports::frame_trace(one, &two));
+    }
+  } else {
+    const MeshTopology topo = build_topology(s.dataset->mesh);
+    RenderOptions two = o;
+    two.threads = 2;
+    const Frame two_frame = render_frame(s.scene, topo, s.camera, two);
+    for (int i = 0; i < trace_frames; ++i) {
+      RenderOptions one = o;
+      one.threads = 1;
+      const Frame f = render_frame(s.scene, topo, s.camera, one);
+      traces.push_back(reports::frame_trace(f, &two_frame));
+    }
   }
   const reports::LoadSnapshot after = reports::load_snapshot();
   const reports::FrameTrace trace = reports::median_trace(traces);
@@ -179,8 +218,10 @@ int cmd_mpi_predict(int argc, char** argv) {
                     {"work_s", work},
                     {"setup_s", trace.setup_s},
                     {"setup_serial_fraction", trace.setup_serial_fraction},
+                    {"corun_speed", trace.corun_speed},
                     {"one_thread_frame_s", t1},
-                    {"frames", trace_frames}}},
+                    {"frames", traces.size()},
+                    {"records", args.has("trace-records") ? json(split(args.str("trace-records"), ',')) : json()}}},
                   {"scheduler", scheduler_name(o.scheduler)},
                   {"transfer", args.str("transfer")},
                   {"checks", checks},

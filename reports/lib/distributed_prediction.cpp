@@ -21,17 +21,24 @@ FrameTrace frame_trace(const Frame& one_thread, const Frame* two_threads) {
     const double t2 = two_threads->stats.setup_s + two_threads->stats.cull_s;
     t.setup_serial_fraction = std::clamp(2 * t2 / t.setup_s - 1, 0.0, 1.0);
   }
+  if (two_threads) {
+    const std::vector<double> shared = tile_seconds(two_threads->tiles);
+    const double alone = std::accumulate(t.tile_s.begin(), t.tile_s.end(), 0.0);
+    const double together = std::accumulate(shared.begin(), shared.end(), 0.0);
+    if (alone > 0 && together > 0) t.corun_speed = std::min(1.0, alone / together);
+  }
   return t;
 }
 
 FrameTrace median_trace(const std::vector<FrameTrace>& traces) {
   if (traces.empty()) throw std::invalid_argument("median_trace: no traces");
   FrameTrace m = traces.front();
-  std::vector<double> setups, fractions;
+  std::vector<double> setups, fractions, coruns;
   for (const FrameTrace& t : traces) {
     if (t.tile_s.size() != m.tile_s.size()) throw std::invalid_argument("median_trace: traces of different tilings");
     setups.push_back(t.setup_s);
     fractions.push_back(t.setup_serial_fraction);
+    coruns.push_back(t.corun_speed);
   }
   for (std::size_t i = 0; i < m.tile_s.size(); ++i) {
     std::vector<double> v;
@@ -40,6 +47,7 @@ FrameTrace median_trace(const std::vector<FrameTrace>& traces) {
   }
   m.setup_s = median(setups);
   m.setup_serial_fraction = median(fractions);
+  m.corun_speed = median(coruns);
   return m;
 }
 
@@ -55,7 +63,7 @@ DistributedPrediction predict_distributed_frame(SchedulerKind rule, TransferMode
   p.ranks = shape.ranks;
   p.threads = shape.threads;
   const int per_node = std::min(shape.ranks, shape.ranks_per_node) * shape.threads;
-  p.speed = std::min(1.0, static_cast<double>(shape.cores_per_node) / per_node);
+  p.speed = std::min(1.0, static_cast<double>(shape.cores_per_node) / per_node) * (per_node >= 2 ? trace.corun_speed : 1.0);
   const double f = trace.setup_serial_fraction;
   p.setup_s = trace.setup_s * (f + (1 - f) / shape.threads) / p.speed;
 
