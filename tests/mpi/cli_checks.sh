@@ -116,7 +116,8 @@ faults() {
     -np 1 "$zmpi" render gaussians:9 "${scene[@]:1}" --threads 1 --out "$tmp/fault.png"
 }
 
-# scripts/bench_mpi.sh itself, on a small scene (1 run of 1 frame): every record it writes is
+# scripts/bench_mpi.sh itself, on a small scene (1 run of 1 frame): every record it writes (13,
+# the round's two trace frames among them) is
 # one `zsweep validate` accepts (but for where the test runs) and its summary states each verdict.
 bench() {
   local root out=reports/out/mpi-bench-check
@@ -125,7 +126,7 @@ bench() {
   ZS_BENCH_SCENE="gaussians:8 --size 64" ZS_BENCH_BIN="$(dirname "$zmpi")" ZS_BENCH_MPIRUN="$mpirun" \
     bash "$root/scripts/bench_mpi.sh" 1 1 "$out" > "$tmp/bench.out" 2>&1 || fail "bench_mpi.sh: $(tail -20 "$tmp/bench.out")"
   "$zsweep" validate "$root/$out" > "$tmp/validate.out" || true
-  grep -q '^11 record(s) checked' "$tmp/validate.out" || fail "bench_mpi.sh's records: $(cat "$tmp/validate.out")"
+  grep -q '^13 record(s) checked' "$tmp/validate.out" || fail "bench_mpi.sh's records: $(cat "$tmp/validate.out")"
   bad=$(grep '^FAIL' "$tmp/validate.out" | grep -v -E '^FAIL  [^:]*: (loaded|dirty|stale|unknown-revision):' || true)
   [ -z "$bad" ] || fail "zsweep validate refuses bench_mpi.sh's records:
 $bad"
