@@ -107,7 +107,7 @@ inline float face_target(const ViewSetup& view, FaceId f) {
   return view.vertex_target[lead];
 }
 
-// The full set-up of a drawn face (false where face_drawn is false): corners ordered clockwise
+// The full set-up of a drawn face (false where FaceBox::drawn is): corners ordered clockwise
 // on screen (a boundary face's first outward from its visible cell, so the order says whether the
 // ray enters or leaves), planes about the snapped corner 0, flags; `far` filled for kFarFace.
 bool set_up_face(const ViewSetup& view, FaceId f, FaceSetup& out, FarFaceEdges& far);

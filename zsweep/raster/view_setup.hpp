@@ -39,10 +39,7 @@ struct FarFaceEdges {
   std::int64_t a[3], b[3];
   Int128 c[3];
 };
-// What a frame keeps of the camera: per vertex only. A face's set-up (FaceSetup) is formed where
-// it is swept, from its three vertices here: it costs a few dozen operations, which is less than
-// writing 52 bytes per face for the whole mesh (hundreds of MB on SPX3, first-touched every
-// turntable frame and read back in sweep order, a cache miss per face).
+
 // A vertex as culling reads it: snapped (clamped to the guard band), its depth in float (the
 // nearest of a face's, never negative, is the face's sweep key) and where it lies off screen.
 struct SnappedVertex {
@@ -53,6 +50,10 @@ struct SnappedVertex {
   static constexpr std::uint32_t kBeyondGuard = 16;
 };
 
+// What a frame keeps of the camera: per vertex only. A face's set-up (FaceSetup) is formed where
+// it is swept, from its three vertices here: it costs a few dozen operations, which is less than
+// writing a FaceSetup for every face of the mesh each frame (first-touched memory on a large
+// mesh) and reading it back in sweep order, a cache miss per face.
 struct ViewSetup {
   BigVector<Vec3> screen;     // per vertex: (x, y, depth)
   BigVector<SnappedVertex> snapped;  // per vertex

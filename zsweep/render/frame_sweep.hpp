@@ -175,8 +175,9 @@ class FrameSweep {
     FarFaceEdges far;
     const std::size_t n_keys = me.keys.size();
     for (std::size_t k = 0; k < n_keys; ++k) {
-      // A tile's faces in depth order are scattered through the mesh's arrays (hundreds of MB on
-      // SPX3): fetch a face's vertex ids well ahead, and its vertices once those have arrived.
+      // A tile's faces in depth order are scattered through the mesh's arrays, far larger than
+      // the caches on a large mesh: fetch a face's vertex ids well ahead, and its vertices once
+      // those have arrived.
       if (k + 2 * kFaceLookahead < n_keys) {
         const std::uint32_t ahead = key_id(me.keys[k + 2 * kFaceLookahead]);
         __builtin_prefetch(&topo.faces[ahead]);
