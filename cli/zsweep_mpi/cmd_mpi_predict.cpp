@@ -71,12 +71,17 @@ json prediction_json(const reports::DistributedPrediction& p, const reports::Dis
           {"efficiency", s / (static_cast<double>(p.ranks) * p.threads)}};
 }
 
-// As much of a Frame as a trace needs, from a frame record written with `zsweep render --stats`:
-// the thread count, set-up and culling times, and each tile's rectangle and span.
-Frame frame_from_record(const std::string& path, const std::string& tiling) {
+// As much of a Frame as a trace needs, from a frame record written with `zsweep render --stats`
+// of the view predicted here (dataset, camera, tiling): the thread count, set-up and culling
+// times, and each tile's rectangle and span.
+Frame frame_from_record(const std::string& path, const SceneSetup& view, const std::string& tiling) {
   const json rec = read_json_file(path);
   if (rec.value("kind", "") != "frame") throw std::runtime_error(path + ": not a frame record");
-  const std::string theirs = rec.at("inputs").at("options").value("tiling", "");
+  const json& inputs = rec.at("inputs");
+  if (inputs.value("dataset", "") != view.dataset->name || inputs.at("camera") != view.camera_json())
+    throw std::runtime_error(path + ": a frame of another view (dataset " + inputs.value("dataset", "") + ", camera " +
+                             inputs.at("camera").dump() + ")");
+  const std::string theirs = inputs.at("options").value("tiling", "");
   if (theirs != tiling) throw std::runtime_error(path + ": rendered with tiling " + theirs + ", the view here has " + tiling);
   const json& r = rec.at("results");
   if (!r.contains("tiles")) throw std::runtime_error(path + ": no per-tile records (render it with --stats FILE)");
@@ -148,8 +153,8 @@ int cmd_mpi_predict(int argc, char** argv) {
     const std::vector<std::string> paths = split(args.str("trace-records"), ',');
     if (paths.size() % 2 != 0) throw UsageError("zsweep-mpi predict: --trace-records takes pairs (1-thread, 2-thread)");
     for (std::size_t i = 0; i < paths.size(); i += 2) {
-      const Frame one = frame_from_record(paths[i], o.tiling.name());
-      const Frame two = frame_from_record(paths[i + 1], o.tiling.name());
+      const Frame one = frame_from_record(paths[i], s, o.tiling.name());
+      const Frame two = frame_from_record(paths[i + 1], s, o.tiling.name());
       if (two.stats.threads != 2) throw std::runtime_error(paths[i + 1] + ": not a 2-thread frame");
       traces.push_back(reports::frame_trace(one, &two));
     }

@@ -33,8 +33,8 @@ struct FrameTrace {
 };
 
 // From a 1-thread frame; with a 2-thread frame of the same view, the set-up's serial fraction
-// is fitted (2·t₂/t₁ − 1, clamped to [0, 1]) and the co-run speed measured. Throws std::invalid_argument when `one_thread` is
-// not a 1-thread frame.
+// is fitted (2·t₂/t₁ − 1, clamped to [0, 1]) and the co-run speed measured. Throws
+// std::invalid_argument when `one_thread` is not a 1-thread frame.
 FrameTrace frame_trace(const Frame& one_thread, const Frame* two_threads = nullptr);
 // Each tile's median cost over several 1-thread frames of one view (a shared machine is noisy).
 FrameTrace median_trace(const std::vector<FrameTrace>& traces);
