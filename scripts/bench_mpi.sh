@@ -8,9 +8,10 @@
 #     and the communication share of the distributed frames.
 #  2. The mesh onto both ranks: `--mesh-from each` against `root`, interleaved RUNS times.
 #  3. Simulator: the network calibrated (np 2), np 2, 3, 4 frames recorded (--threads 1,
-#     interleaved RUNS times with the trace's 1- and 2-thread frames of the view), and
-#     `zsweep-mpi predict` set against each np's median run (each tile's median over the rounds'
-#     traces), with predictions for 16..1024 ranks.
+#     interleaved RUNS times with the trace: 1-, 2-, 3- and 4-thread frames of the view in one
+#     process), and `zsweep-mpi predict` for each round's np runs from that round's own trace
+#     (check-R.json), the error of each np the median over rounds; predictions for 16..1024 ranks
+#     from every round's trace (each tile's median).
 # Writes the records (frame, distributed-frame, network-model, distributed-check; `zsweep
 # validate OUT` checks them) and summary.md under OUT; `uptime` before and after each part.
 # With OUT = reports/results/mpi (the committed place) it also rewrites README.md's block between the bench_mpi markers with
@@ -47,27 +48,27 @@ echo "after: $(load)" | tee -a "$out/load-overhead.txt"
 echo "== simulator: np 2..4 x 1 thread, measured and predicted"
 echo "before: $(load)" | tee "$out/load-simulator.txt"
 "${mpi[@]}" -np 2 $B/zsweep-mpi calibrate --out "$out/network.json" > /dev/null
-# The trace (1- and 2-thread frames of the view in one process) is taken in every round between
-# the distributed runs, so it sees the same machine: this one's speed drifts by tens of percent
-# within minutes, more than the 15% the check allows.
+# The trace (1- to 4-thread frames of the view in one process: the tile costs, and how fast 2, 3 and
+# 4 workers sharing the 2 cores run) is taken in every round between the distributed runs, and
+# each round's runs are predicted from its own trace: this machine's speed drifts by tens of
+# percent within minutes, more than the 15% the check allows.
 traces=()
 for r in $(seq 1 "$runs"); do
-  for t in 1 2; do
+  round=()
+  for t in 1 2 3 4; do
     $B/zsweep render "${scene[@]}" --threads "$t" --repeat "$frames" --stats "$out/trace-$t-$r.json" > /dev/null 2>&1
+    round+=("$out/trace-$t-$r.json")
   done
-  traces+=("$out/trace-1-$r.json" "$out/trace-2-$r.json")
+  traces+=("${round[@]}")
+  measured=()
   for np in 2 3 4; do
     "${mpi[@]}" -np "$np" $B/zsweep-mpi render "${scene[@]}" --threads 1 --repeat "$frames" --record "$out/sim-np$np-$r.json" > /dev/null
+    measured+=("$out/sim-np$np-$r.json")
   done
+  $B/zsweep-mpi predict "${scene[@]}" --threads 1 --network "$out/network.json" --measured "$(IFS=,; echo "${measured[*]}")" \
+    --trace-records "$(IFS=,; echo "${round[*]}")" --ranks 16 --out "$out/check-$r.json" > /dev/null
 done
-# Each np's median run is the one checked.
-measured=()
-for np in 2 3 4; do
-  best=$(for r in $(seq 1 "$runs"); do echo "$(json "$out/sim-np$np-$r.json" "j['results']['frame_s']") $out/sim-np$np-$r.json"; done |
-         sort -g | awk -v n="$runs" 'NR == int((n + 1) / 2) { print $2 }')
-  measured+=("$best")
-done
-$B/zsweep-mpi predict "${scene[@]}" --threads 1 --network "$out/network.json" --measured "$(IFS=,; echo "${measured[*]}")" \
+$B/zsweep-mpi predict "${scene[@]}" --threads 1 --network "$out/network.json" \
   --trace-records "$(IFS=,; echo "${traces[*]}")" --ranks 16,32,64,128,256,512,1024 --out "$out/check.json" > /dev/null
 # 16x16 tiles leave most of 1024 ranks idle: the same predictions on 64x64 tiles (4096).
 fine=("${scene[@]}")
@@ -123,18 +124,29 @@ print(f"Mesh onto both ranks (median of {runs}): every rank reading (`each`) {me
       f"rank 0 reading and broadcasting (`root`) {mesh['root']:.3f} s; `{faster}` is faster"
       + (f", and is the default." if faster == mesh_default else f", but the default is `{mesh_default}`."))
 print()
-r = rec("check.json")["results"]
+checks = [rec(f"check-{i}.json")["results"]["checks"] for i in range(1, runs + 1)]
 print("### Simulator against measured frames (`--threads 1`)")
 print()
-print("| ranks | measured (s) | predicted (s) | error | communication share | other processes (cores) |")
-print("|---|---|---|---|---|---|")
-for c in r["checks"]:
-    o = c["others_cores"]
-    print(f"| {c['ranks']} | {c['measured_s']:.3f} | {c['predicted_s']:.3f} | {c['relative_error'] * 100:+.1f}% | "
-          f"{c['measured_communication_share'] * 100:.2f}% | {'n/a' if o is None else f'{o:.2f}'} |")
+print(f"Each round's np runs predicted from the trace taken just before them in that round ({runs} rounds); "
+      "the medians over rounds.")
 print()
-print(f"Every check within 15%: {verdict(r['checks_within_15_percent'])}.")
+print("| ranks | measured (s) | predicted (s) | error in each round | median error | communication share | other processes (cores) |")
+print("|---|---|---|---|---|---|---|")
+all_within = True
+for k, first in enumerate(checks[0]):
+    row = [c[k] for c in checks]
+    errors = [c["relative_error"] for c in row]
+    e = med(errors)
+    all_within &= abs(e) <= 0.15
+    o = [c["others_cores"] for c in row if c["others_cores"] is not None]
+    print(f"| {first['ranks']} | {med(c['measured_s'] for c in row):.3f} | {med(c['predicted_s'] for c in row):.3f} | "
+          + ", ".join(f"{x * 100:+.1f}%" for x in errors)
+          + f" | {e * 100:+.1f}% | {med(c['measured_communication_share'] for c in row) * 100:.2f}% | "
+          f"{'n/a' if not o else f'{max(o):.2f} max'} |")
 print()
+print(f"Every np's median error within 15%: {verdict(all_within)}.")
+print()
+r = rec("check.json")["results"]
 print("Predicted, one rank per node, 1 thread each (Table 1 style):")
 print()
 print("| ranks | frame (s) | set-up (s) | sweeps (s) | transfer tail (s) | counter queueing Σ (s) | bytes to rank 0 | efficiency |")

@@ -148,9 +148,10 @@ TEST_CASE("a distributed frame prediction adds the set-up, shares cores and move
   REQUIRE(shared.speed == Approx(0.5));
   REQUIRE(shared.setup_s == Approx(1));
   REQUIRE(shared.sweep_s == Approx(2));
-  // Workers that slow each other down when they share a node: the co-run speed applies to two
-  // workers on one node, not to one rank per node.
-  trace.corun_speed = 0.8;
+  // Workers that slow each other down when they share a node: the co-run speed of two applies to
+  // two workers on one node, not to one rank per node.
+  trace.shared_speed = {0.8};
+  trace.cores = 2;
   const DistributedPrediction corun = predict_distributed_frame(SchedulerKind::Static, TransferModel::Gather, trace, {2, 1, 2, 2},
                                                                  NetworkModel{});
   REQUIRE(corun.speed == Approx(0.8));
@@ -160,9 +161,21 @@ TEST_CASE("a distributed frame prediction adds the set-up, shares cores and move
                                                                  NetworkModel{});
   REQUIRE(apart.speed == Approx(1));
   REQUIRE(apart.sweep_s == Approx(2));
+  // Four on two cores, not measured: time slicing times the co-run speed of two; measured (a
+  // 4-thread frame on a machine of as many cores), the measure; on other cores, not that one.
+  REQUIRE(predict_distributed_frame(SchedulerKind::Static, TransferModel::Gather, trace, {4, 1, 4, 2}, NetworkModel{}).speed ==
+          Approx(0.5 * 0.8));
+  trace.shared_speed = {0.8, 0.6, 0.35};
+  REQUIRE(predict_distributed_frame(SchedulerKind::Static, TransferModel::Gather, trace, {4, 1, 4, 2}, NetworkModel{}).speed ==
+          Approx(0.35));
+  REQUIRE(predict_distributed_frame(SchedulerKind::Static, TransferModel::Gather, trace, {4, 1, 4, 4}, NetworkModel{}).speed ==
+          Approx(0.8));
+  REQUIRE(worker_speed(trace, 3, 2) == Approx(0.6));
+  REQUIRE(worker_speed(trace, 1, 2) == 1);
+  REQUIRE(worker_speed(trace, 8, 2) == Approx(0.25 * 0.8));
 }
 
-TEST_CASE("a frame trace measures the co-run speed from a 2-thread frame of the view", "[report][simulator]") {
+TEST_CASE("a frame trace measures how fast workers sharing a node run from frames of more threads", "[report][simulator]") {
   auto frame = [](int threads, std::vector<double> seconds) {
     Frame f;
     f.stats.threads = threads;
@@ -177,10 +190,25 @@ TEST_CASE("a frame trace measures the co-run speed from a 2-thread frame of the 
     return f;
   };
   const Frame one = frame(1, {1, 2, 1});
-  REQUIRE(frame_trace(one).corun_speed == 1);
-  const Frame slower = frame(2, {1.25, 2.5, 1.25}), faster = frame(2, {0.5, 1, 0.5});
-  REQUIRE(frame_trace(one, &slower).corun_speed == Approx(0.8));
-  REQUIRE(frame_trace(one, &faster).corun_speed == 1);  // faster together: capped
+  REQUIRE(frame_trace(one).shared_speed.empty());
+  const Frame slower = frame(2, {1.25, 2.5, 1.25}), faster = frame(2, {0.5, 1, 0.5}), four = frame(4, {2, 4, 2});
+  const FrameTrace t = frame_trace(one, {&slower, &four}, 2);
+  REQUIRE(t.cores == 2);
+  REQUIRE(t.shared_speed.size() == 3);
+  REQUIRE(t.shared_speed[0] == Approx(0.8));
+  REQUIRE(t.shared_speed[1] == 0);  // no 3-thread frame
+  REQUIRE(t.shared_speed[2] == Approx(0.5));
+  // Faster together is the machine's drift between the frames: kept, not capped.
+  REQUIRE(frame_trace(one, {&faster}, 2).shared_speed[0] == Approx(2));
+  REQUIRE_THROWS_AS(frame_trace(one, {&slower, &slower}, 2), std::invalid_argument);
+  REQUIRE_THROWS_AS(frame_trace(one, {&one}, 2), std::invalid_argument);
+  REQUIRE_THROWS_AS(frame_trace(slower), std::invalid_argument);
+  // The median over traces of each measured speed, over those that measured it.
+  const FrameTrace m = median_trace({t, frame_trace(one, {&faster}, 2), frame_trace(one, {&slower}, 2)});
+  REQUIRE(m.shared_speed.size() == 3);
+  REQUIRE(m.shared_speed[0] == Approx(0.8));
+  REQUIRE(m.shared_speed[2] == Approx(0.5));
+  REQUIRE_THROWS_AS(median_trace({t, frame_trace(one, {}, 4)}), std::invalid_argument);
 }
 
 TEST_CASE("the distributed records' kinds are known to the schema", "[report]") {

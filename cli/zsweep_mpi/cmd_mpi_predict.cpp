@@ -73,8 +73,8 @@ json prediction_json(const reports::DistributedPrediction& p, const reports::Dis
 
 // As much of a Frame as a trace needs, from a frame record written with `zsweep render --stats`
 // of the view predicted here (dataset, camera, tiling): the thread count, set-up and culling
-// times, and each tile's rectangle and span.
-Frame frame_from_record(const std::string& path, const SceneSetup& view, const std::string& tiling) {
+// times, and each tile's rectangle and span; `cores`: the machine's.
+Frame frame_from_record(const std::string& path, const SceneSetup& view, const std::string& tiling, int& cores) {
   const json rec = read_json_file(path);
   if (rec.value("kind", "") != "frame") throw std::runtime_error(path + ": not a frame record");
   const json& inputs = rec.at("inputs");
@@ -83,6 +83,7 @@ Frame frame_from_record(const std::string& path, const SceneSetup& view, const s
                              inputs.at("camera").dump() + ")");
   const std::string theirs = inputs.at("options").value("tiling", "");
   if (theirs != tiling) throw std::runtime_error(path + ": rendered with tiling " + theirs + ", the view here has " + tiling);
+  cores = rec.at("context").at("machine").at("cores").get<int>();
   const json& r = rec.at("results");
   if (!r.contains("tiles")) throw std::runtime_error(path + ": no per-tile records (render it with --stats FILE)");
   Frame f;
@@ -120,7 +121,9 @@ int cmd_mpi_predict(int argc, char** argv) {
       .option("trace-frames", "N", "1-thread frames for the tile costs (each tile's median)", "3")
       .option("trace-records", "FILES",
               "instead of rendering the trace here: frame records of the view (zsweep render --stats FILE), "
-              "comma-separated pairs of a 1-thread and a 2-thread frame, e.g. taken between the measured runs")
+              "comma-separated; each 1-thread frame starts a trace, and the frames of k >= 2 threads after it "
+              "measure how k workers share a node of this machine (e.g. 1,2,3,4 threads taken between the "
+              "measured runs)")
       .option("out", "FILE", "write the distributed-check record");
   if (!args.parse(argc, argv)) return 0;
   if (!args.has("network")) throw UsageError("zsweep-mpi predict: --network FILE is required (zsweep-mpi calibrate --out FILE)");
@@ -145,18 +148,27 @@ int cmd_mpi_predict(int argc, char** argv) {
 
   const ConcurrencyScope concurrency(std::max(2, o.threads));
   const SceneSetup s = load_scene(args);
-  // The tile costs: 1-thread frames (each tile's median), and a 2-thread frame for how much
-  // the set-up speeds up with threads and how much two workers slow each other down.
+  // The tile costs: 1-thread frames (each tile's median), and frames of more threads for how much
+  // the set-up speeds up with threads and how fast k workers sharing a node run.
   std::vector<reports::FrameTrace> traces;
   const reports::LoadSnapshot before = reports::load_snapshot();
   if (args.has("trace-records")) {
-    const std::vector<std::string> paths = split(args.str("trace-records"), ',');
-    if (paths.size() % 2 != 0) throw UsageError("zsweep-mpi predict: --trace-records takes pairs (1-thread, 2-thread)");
-    for (std::size_t i = 0; i < paths.size(); i += 2) {
-      const Frame one = frame_from_record(paths[i], s, o.tiling.name());
-      const Frame two = frame_from_record(paths[i + 1], s, o.tiling.name());
-      if (two.stats.threads != 2) throw std::runtime_error(paths[i + 1] + ": not a 2-thread frame");
-      traces.push_back(reports::frame_trace(one, &two));
+    std::vector<Frame> frames;
+    std::vector<std::string> paths = split(args.str("trace-records"), ',');
+    std::vector<int> cores_of(paths.size());
+    for (std::size_t i = 0; i < paths.size(); ++i) frames.push_back(frame_from_record(paths[i], s, o.tiling.name(), cores_of[i]));
+    for (std::size_t i = 0; i < frames.size();) {
+      if (frames[i].stats.threads != 1)
+        throw UsageError("zsweep-mpi predict: --trace-records: " + paths[i] + " is a " +
+                         std::to_string(frames[i].stats.threads) + "-thread frame where a trace starts (a 1-thread frame)");
+      std::vector<const Frame*> shared;
+      std::size_t j = i + 1;
+      for (; j < frames.size() && frames[j].stats.threads != 1; ++j) {
+        if (cores_of[j] != cores_of[i]) throw std::runtime_error(paths[j] + ": of a machine with other cores than " + paths[i]);
+        shared.push_back(&frames[j]);
+      }
+      traces.push_back(reports::frame_trace(frames[i], shared, cores_of[i]));
+      i = j;
     }
   } else {
     const MeshTopology topo = build_topology(s.dataset->mesh);
@@ -167,7 +179,7 @@ int cmd_mpi_predict(int argc, char** argv) {
       RenderOptions one = o;
       one.threads = 1;
       const Frame f = render_frame(s.scene, topo, s.camera, one);
-      traces.push_back(reports::frame_trace(f, &two_frame));
+      traces.push_back(reports::frame_trace(f, {&two_frame}, static_cast<int>(std::thread::hardware_concurrency())));
     }
   }
   const reports::LoadSnapshot after = reports::load_snapshot();
@@ -223,7 +235,8 @@ int cmd_mpi_predict(int argc, char** argv) {
                     {"work_s", work},
                     {"setup_s", trace.setup_s},
                     {"setup_serial_fraction", trace.setup_serial_fraction},
-                    {"corun_speed", trace.corun_speed},
+                    {"shared_speed", trace.shared_speed},
+                    {"cores", trace.cores},
                     {"one_thread_frame_s", t1},
                     {"frames", traces.size()},
                     {"records", args.has("trace-records") ? json(split(args.str("trace-records"), ',')) : json()}}},

@@ -9,45 +9,71 @@
 
 namespace zs::reports {
 
-FrameTrace frame_trace(const Frame& one_thread, const Frame* two_threads) {
+FrameTrace frame_trace(const Frame& one_thread, const std::vector<const Frame*>& shared, int cores) {
   if (one_thread.stats.threads != 1)
     throw std::invalid_argument("frame_trace: needs a 1-thread frame, got " + std::to_string(one_thread.stats.threads) + " threads");
   FrameTrace t;
+  t.cores = cores;
   const std::vector<TileRecord> order = in_schedule_order(one_thread.tiles);
   t.tile_s = tile_seconds(order);
   for (const TileRecord& r : order) t.tile_bytes.push_back(32.0 + 16.0 * static_cast<double>(r.rect.area()));
   t.setup_s = one_thread.stats.setup_s + one_thread.stats.cull_s;
-  if (two_threads && t.setup_s > 0) {
-    const double t2 = two_threads->stats.setup_s + two_threads->stats.cull_s;
-    t.setup_serial_fraction = std::clamp(2 * t2 / t.setup_s - 1, 0.0, 1.0);
-  }
-  if (two_threads) {
-    const std::vector<double> shared = tile_seconds(two_threads->tiles);
-    const double alone = std::accumulate(t.tile_s.begin(), t.tile_s.end(), 0.0);
-    const double together = std::accumulate(shared.begin(), shared.end(), 0.0);
-    if (alone > 0 && together > 0) t.corun_speed = std::min(1.0, alone / together);
+  const double alone = std::accumulate(t.tile_s.begin(), t.tile_s.end(), 0.0);
+  for (const Frame* f : shared) {
+    const int k = f->stats.threads;
+    if (k < 2) throw std::invalid_argument("frame_trace: a shared frame needs 2 or more threads, got " + std::to_string(k));
+    const std::size_t at = static_cast<std::size_t>(k - 2);
+    if (t.shared_speed.size() <= at) t.shared_speed.resize(at + 1, 0.0);
+    if (t.shared_speed[at] != 0) throw std::invalid_argument("frame_trace: two shared frames of " + std::to_string(k) + " threads");
+    const std::vector<double> s = tile_seconds(f->tiles);
+    const double together = std::accumulate(s.begin(), s.end(), 0.0);
+    if (!(alone > 0 && together > 0)) throw std::invalid_argument("frame_trace: a frame without tile time");
+    t.shared_speed[at] = alone / together;
+    if (k == 2 && t.setup_s > 0) {
+      const double t2 = f->stats.setup_s + f->stats.cull_s;
+      t.setup_serial_fraction = std::clamp(2 * t2 / t.setup_s - 1, 0.0, 1.0);
+    }
   }
   return t;
+}
+
+double worker_speed(const FrameTrace& trace, int workers, int cores) {
+  if (workers < 2) return 1;
+  const auto measured = [&](int k) {
+    const std::size_t at = static_cast<std::size_t>(k - 2);
+    return at < trace.shared_speed.size() ? trace.shared_speed[at] : 0.0;
+  };
+  if (cores == trace.cores && measured(workers) > 0) return measured(workers);
+  const double corun = measured(2) > 0 ? measured(2) : 1.0;
+  return std::min(1.0, static_cast<double>(cores) / workers) * corun;
 }
 
 FrameTrace median_trace(const std::vector<FrameTrace>& traces) {
   if (traces.empty()) throw std::invalid_argument("median_trace: no traces");
   FrameTrace m = traces.front();
-  std::vector<double> setups, fractions, coruns;
+  std::vector<double> setups, fractions;
+  std::size_t speeds = 0;
   for (const FrameTrace& t : traces) {
     if (t.tile_s.size() != m.tile_s.size()) throw std::invalid_argument("median_trace: traces of different tilings");
+    if (t.cores != m.cores) throw std::invalid_argument("median_trace: traces of machines with different cores");
     setups.push_back(t.setup_s);
     fractions.push_back(t.setup_serial_fraction);
-    coruns.push_back(t.corun_speed);
+    speeds = std::max(speeds, t.shared_speed.size());
   }
   for (std::size_t i = 0; i < m.tile_s.size(); ++i) {
     std::vector<double> v;
     for (const FrameTrace& t : traces) v.push_back(t.tile_s[i]);
     m.tile_s[i] = median(v);
   }
+  m.shared_speed.assign(speeds, 0.0);
+  for (std::size_t k = 0; k < speeds; ++k) {
+    std::vector<double> v;
+    for (const FrameTrace& t : traces)
+      if (k < t.shared_speed.size() && t.shared_speed[k] > 0) v.push_back(t.shared_speed[k]);
+    if (!v.empty()) m.shared_speed[k] = median(v);
+  }
   m.setup_s = median(setups);
   m.setup_serial_fraction = median(fractions);
-  m.corun_speed = median(coruns);
   return m;
 }
 
@@ -63,7 +89,7 @@ DistributedPrediction predict_distributed_frame(SchedulerKind rule, TransferMode
   p.ranks = shape.ranks;
   p.threads = shape.threads;
   const int per_node = std::min(shape.ranks, shape.ranks_per_node) * shape.threads;
-  p.speed = std::min(1.0, static_cast<double>(shape.cores_per_node) / per_node) * (per_node >= 2 ? trace.corun_speed : 1.0);
+  p.speed = worker_speed(trace, per_node, shape.cores_per_node);
   const double f = trace.setup_serial_fraction;
   p.setup_s = trace.setup_s * (f + (1 - f) / shape.threads) / p.speed;
 

@@ -116,8 +116,8 @@ faults() {
     -np 1 "$zmpi" render gaussians:9 "${scene[@]:1}" --threads 1 --out "$tmp/fault.png"
 }
 
-# scripts/bench_mpi.sh itself, on a small scene (1 run of 1 frame): every record it writes (13,
-# the round's two trace frames among them) is
+# scripts/bench_mpi.sh itself, on a small scene (1 run of 1 frame): every record it writes (16,
+# the round's four trace frames and its check among them) is
 # one `zsweep validate` accepts (but for where the test runs) and its summary states each verdict.
 bench() {
   local root out=reports/out/mpi-bench-check
@@ -126,12 +126,12 @@ bench() {
   ZS_BENCH_SCENE="gaussians:8 --size 64" ZS_BENCH_BIN="$(dirname "$zmpi")" ZS_BENCH_MPIRUN="$mpirun" \
     bash "$root/scripts/bench_mpi.sh" 1 1 "$out" > "$tmp/bench.out" 2>&1 || fail "bench_mpi.sh: $(tail -20 "$tmp/bench.out")"
   "$zsweep" validate "$root/$out" > "$tmp/validate.out" || true
-  grep -q '^13 record(s) checked' "$tmp/validate.out" || fail "bench_mpi.sh's records: $(cat "$tmp/validate.out")"
+  grep -q '^16 record(s) checked' "$tmp/validate.out" || fail "bench_mpi.sh's records: $(cat "$tmp/validate.out")"
   bad=$(grep '^FAIL' "$tmp/validate.out" | grep -v -E '^FAIL  [^:]*: (loaded|dirty|stale|unknown-revision):' || true)
   [ -z "$bad" ] || fail "zsweep validate refuses bench_mpi.sh's records:
 $bad"
   for p in 'within 10% of threads: (holds|does not hold)' 'communication ≤ 5% of the frame: (holds|does not hold)' \
-           'is faster' 'Every check within 15%: (holds|does not hold)' '^\| 1024 \|'; do
+           'is faster' "Every np's median error within 15%: (holds|does not hold)" '^\| 1024 \|'; do
     grep -Eq "$p" "$root/$out/summary.md" || fail "bench_mpi.sh's summary lacks '$p'"
   done
   rm -rf "${root:?}/$out"
