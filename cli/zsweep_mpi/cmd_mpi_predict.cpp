@@ -154,7 +154,7 @@ int cmd_mpi_predict(int argc, char** argv) {
   const reports::LoadSnapshot before = reports::load_snapshot();
   if (args.has("trace-records")) {
     std::vector<Frame> frames;
-    std::vector<std::string> paths = split(args.str("trace-records"), ',');
+    const std::vector<std::string> paths = split(args.str("trace-records"), ',');
     std::vector<int> cores_of(paths.size());
     for (std::size_t i = 0; i < paths.size(); ++i) frames.push_back(frame_from_record(paths[i], s, o.tiling.name(), cores_of[i]));
     for (std::size_t i = 0; i < frames.size();) {
