@@ -13,7 +13,9 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
   - the load imbalance of the sweep (Ma), page faults per frame, and the per-thread task clock,
     context switches and migrations of the last frame from perf software events;
   - the worker pool's threads started (pool_threads_started): a 2-thread run starts its one pool
-    thread once per process, never per frame, which the record shows.
+    thread once per process, never per frame, which the record shows;
+  - each run's binary revision (and whether its tree was dirty) and the other processes' load while
+    it ran, kept in the JSON and summarised under the table.
 
 Nothing here is timed by the test suite; run it on a quiet machine:
 
@@ -57,6 +59,11 @@ def summarise(record):
         "sweep_cpu_over_wall_by_worker": {w: (c / sweep if sweep > 0 else None) for w, c in sorted(workers.items())},
         "pool_threads_started": r["runtime"]["pool_threads_started"],
         "counters": record.get("counters"),
+        # Provenance: the binary's revision and whether its tree was clean, and the other
+        # processes' load while the run went (the record's context).
+        "revision": record["context"]["build"]["revision"],
+        "dirty": record["context"]["build"]["dirty"],
+        "others_cores": record["context"]["load"]["during"]["others_cores"],
     }
 
 
@@ -90,6 +97,12 @@ def main():
             print(f"| {ds} {size} | {p} | {med(p, 'frame_s'):.4f} | {med(p, 'setup_s'):.4f} | {med(p, 'cull_s'):.4f} | "
                   f"{med(p, 'sweep_s'):.4f} | {serial:.3f} | {1 / (serial + (1 - serial) / p):.2f} | "
                   f"{one / med(p, 'frame_s'):.2f} | {ratio} | {med(p, 'page_faults_per_frame'):.0f} |")
+    every = [s for v in runs.values() for s in v]
+    revisions = sorted({s["revision"][:12] + (" (dirty)" if s["dirty"] else "") for s in every})
+    others = [s["others_cores"] for s in every if s["others_cores"] is not None]
+    print()
+    print(f"binary: {', '.join(revisions)}; {a.rounds} rounds, medians; other processes while the runs went: "
+          + (f"median {statistics.median(others):.2f} cores, max {max(others):.2f}" if others else "not recorded"))
     if a.json:
         with open(a.json, "w") as f:
             json.dump({f"{k[0]}:{k[1]}:p{k[2]}": v for k, v in runs.items()}, f, indent=1)
