@@ -6,8 +6,10 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
 --events task-clock,context-switches,cpu-migrations` and reports, as medians over rounds:
 
   - the mean frame after the first (the renderer's buffers already faulted in) and its phases:
-    set-up (view set-up inside it), culling, sweep; the share outside the sweep = (set-up + culling) / frame at
-    p = 1, and Amdahl's bound on the 2-thread speedup from it, against the measured speedup;
+    set-up (view set-up inside it), culling, sweep; the share outside the sweep at p = 1; the bound
+    on the 2-thread speedup were the sweep to halve exactly, with the rest as measured at p = 2
+    (set-up and culling run on every thread too, so the share outside the sweep is no Amdahl
+    serial fraction); the measured speedup of the frame and of the sweep alone;
   - the sweep's CPU against its wall time per worker (sum of the tiles' thread CPU over the sweep's
     makespan): below 1 means the worker was off the CPU (another process, an uneven vCPU);
   - the load imbalance of the sweep (Ma), page faults per frame, and the per-thread task clock,
@@ -84,19 +86,21 @@ def main():
                 for p in (1, 2):
                     s = summarise(run_case(a.binary, ds, size, p, a.views, os.path.join(tmp, "stats.json")))
                     runs.setdefault((ds, size, p), []).append(s)
-    print("| case | p | frame s | set-up s | cull s | sweep s | serial share | Amdahl bound | speedup | "
-          "sweep CPU/wall per worker | faults/frame |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| case | p | frame s | set-up s | cull s | sweep s | outside-sweep share | bound, sweep halved | speedup | "
+          "sweep speedup | sweep CPU/wall per worker | faults/frame |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for ds, size in cases:
         med = lambda p, k: statistics.median(s[k] for s in runs[(ds, size, p)])
-        one = med(1, "frame_s")
-        serial = (med(1, "setup_s") + med(1, "cull_s")) / one
+        one, sweep_one = med(1, "frame_s"), med(1, "sweep_s")
         for p in (1, 2):
             last = runs[(ds, size, p)][-1]
             ratio = ", ".join(f"{v:.2f}" for v in last["sweep_cpu_over_wall_by_worker"].values() if v is not None)
+            outside = med(p, "frame_s") - med(p, "sweep_s")  # set-up, culling and the rest, at p
+            bound = one / (outside + sweep_one / p)
             print(f"| {ds} {size} | {p} | {med(p, 'frame_s'):.4f} | {med(p, 'setup_s'):.4f} | {med(p, 'cull_s'):.4f} | "
-                  f"{med(p, 'sweep_s'):.4f} | {serial:.3f} | {1 / (serial + (1 - serial) / p):.2f} | "
-                  f"{one / med(p, 'frame_s'):.2f} | {ratio} | {med(p, 'page_faults_per_frame'):.0f} |")
+                  f"{med(p, 'sweep_s'):.4f} | {outside / med(p, 'frame_s'):.3f} | {bound:.2f} | "
+                  f"{one / med(p, 'frame_s'):.2f} | {sweep_one / med(p, 'sweep_s'):.2f} | {ratio} | "
+                  f"{med(p, 'page_faults_per_frame'):.0f} |")
     every = [s for v in runs.values() for s in v]
     revisions = sorted({s["revision"][:12] + (" (dirty)" if s["dirty"] else "") for s in every})
     others = [s["others_cores"] for s in every if s["others_cores"] is not None]
