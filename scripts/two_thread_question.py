@@ -6,7 +6,7 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
 --events task-clock,context-switches,cpu-migrations` and reports, as medians over rounds:
 
   - the mean frame after the first (the renderer's buffers already faulted in) and its phases:
-    set-up (view set-up inside it), culling, sweep; the share outside the sweep at p = 1; the bound
+    set-up (view set-up inside it), culling, sweep; the share of the frame outside the sweep; the bound
     on the 2-thread speedup were the sweep to halve exactly, with the rest as measured at p = 2
     (set-up and culling run on every thread too, so the share outside the sweep is no Amdahl
     serial fraction); the measured speedup of the frame and of the sweep alone;
