@@ -27,7 +27,6 @@ mpi=("${ZS_BENCH_MPIRUN:-mpirun}" --oversubscribe --allow-run-as-root)
 read -r -a scene <<< "${ZS_BENCH_SCENE:-post --size 1024} --rot-y 30 --rot-x 20 --tiling 16x16 --scheduler dynamic"
 mkdir -p "$out"
 rm -f "$out"/*.json "$out"/*.tsv "$out"/summary.md
-json() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
 load() { uptime | sed 's/.*load average/load average/'; }
 
 echo "== overhead: ${scene[0]}, np 2 x 1 thread against 1 process x 2 threads ($runs runs of $frames frames)"
