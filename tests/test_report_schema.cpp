@@ -66,6 +66,40 @@ TEST_CASE("report schema: the envelope and context", "[reports]") {
   REQUIRE_THROWS_WITH(make_report("bogus", current_context(), {}, {}), Catch::Contains("frame") && Catch::Contains("bogus"));
 }
 
+TEST_CASE("report schema: tile records read back as they were written", "[reports]") {
+  TileRecord a;
+  a.rect = {16, 32, 48, 64};
+  a.worker = 1;
+  a.start_s = 0.25;
+  a.end_s = 0.75;
+  a.cpu_s = 0.5;
+  a.composite_s = 0.125;
+  a.candidate_faces = 12345;
+  a.counts.faces_projected = 7;
+  a.counts.entries_inserted = 99;
+  a.counts.peak_list_length = 5;
+  TileRecord b;
+  b.rect = {0, 0, 16, 32};
+  const std::vector<TileRecord> back = tiles_from_json(tiles_json({a, b}));
+  REQUIRE(back.size() == 2);
+  REQUIRE(back[0].rect == a.rect);
+  REQUIRE(back[0].worker == 1);
+  REQUIRE(back[0].start_s == 0.25);
+  REQUIRE(back[0].end_s == 0.75);
+  REQUIRE(back[0].cpu_s == 0.5);
+  REQUIRE(back[0].composite_s == 0.125);
+  REQUIRE(back[0].candidate_faces == 12345);
+  REQUIRE(back[0].counts.faces_projected == 7);
+  REQUIRE(back[0].counts.entries_inserted == 99);
+  REQUIRE(back[0].counts.peak_list_length == 5);
+  REQUIRE(back[1].rect == b.rect);
+  REQUIRE(back[1].counts.entries_inserted == 0);
+  // A record missing a key is refused, not read as zero.
+  json broken = tiles_json({a});
+  broken[0].erase("end_s");
+  REQUIRE_THROWS(tiles_from_json(broken));
+}
+
 TEST_CASE("report schema: every kind's writer output validates", "[reports]") {
   const ReportContext ctx = current_context();
   const json inputs = inputs_json("post", camera_json({}), json::object());

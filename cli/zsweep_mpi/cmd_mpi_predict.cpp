@@ -73,7 +73,7 @@ json prediction_json(const reports::DistributedPrediction& p, const reports::Dis
 
 // As much of a Frame as a trace needs, from a frame record written with `zsweep render --stats`
 // of the view predicted here (dataset, camera, tiling): the thread count, set-up and culling
-// times, and each tile's rectangle and span; `cores`: the machine's.
+// times, and the tile records; `cores`: the machine's.
 Frame frame_from_record(const std::string& path, const SceneSetup& view, const std::string& tiling, int& cores) {
   const json rec = read_json_file(path);
   if (rec.value("kind", "") != "frame") throw std::runtime_error(path + ": not a frame record");
@@ -90,15 +90,7 @@ Frame frame_from_record(const std::string& path, const SceneSetup& view, const s
   f.stats.threads = r.at("totals").at("threads").get<int>();
   f.stats.setup_s = r.at("totals").at("setup_s").get<double>();
   f.stats.cull_s = r.at("totals").at("cull_s").get<double>();
-  for (const json& t : r.at("tiles")) {
-    TileRecord tile;
-    const json& rect = t.at("rect");
-    tile.rect = {rect.at(0).get<int>(), rect.at(1).get<int>(), rect.at(2).get<int>(), rect.at(3).get<int>()};
-    tile.start_s = t.at("start_s").get<double>();
-    tile.end_s = t.at("end_s").get<double>();
-    tile.worker = t.at("worker").get<int>();
-    f.tiles.push_back(tile);
-  }
+  f.tiles = reports::tiles_from_json(r.at("tiles"));
   return f;
 }
 

@@ -67,6 +67,24 @@ nlohmann::json tiles_json(const std::vector<TileRecord>& tiles) {
   return a;
 }
 
+std::vector<TileRecord> tiles_from_json(const nlohmann::json& tiles) {
+  std::vector<TileRecord> out;
+  for (const nlohmann::json& j : tiles) {
+    TileRecord t;
+    for_each_sweep_count([&](const char* name, auto field, CountMerge) { j.at(name).get_to(t.counts.*field); });
+    const nlohmann::json& rect = j.at("rect");
+    t.rect = {rect.at(0).get<int>(), rect.at(1).get<int>(), rect.at(2).get<int>(), rect.at(3).get<int>()};
+    t.worker = j.at("worker").get<int>();
+    t.start_s = j.at("start_s").get<double>();
+    t.end_s = j.at("end_s").get<double>();
+    t.cpu_s = j.at("cpu_s").get<double>();
+    t.composite_s = j.at("composite_s").get<double>();
+    t.candidate_faces = j.at("candidate_faces").get<std::uint64_t>();
+    out.push_back(t);
+  }
+  return out;
+}
+
 nlohmann::json frame_results(const Frame& frame, const ImageError* error, bool with_tiles) {
   nlohmann::json r = {{"totals", frame_totals_json(frame.stats)}};
   if (with_tiles) r["tiles"] = tiles_json(frame.tiles);
