@@ -30,7 +30,8 @@ template <bool Orthographic, class Blocks, class Integrator>
 class TileSweeper {
  public:
   // Early ray termination: a pixel whose transmittance has fallen to `opaque_below` or less
-  // takes no more entries and integrates nothing more (0: never).
+  // takes no more entries and integrates nothing more (0: never; a pixel whose transmittance
+  // reaches exactly 0 then still takes entries, which composite to nothing).
   // `face_cells`: the two cells of each face (MeshTopology::face_cells), to order coincident faces.
   TileSweeper(Blocks& blocks, const Integrator& integrator, const Camera& camera,
               const std::array<CellId, 2>* face_cells, float opaque_below = 0)
@@ -43,13 +44,11 @@ class TileSweeper {
   void begin(const PixelRect& rect) {
     rect_ = rect;
     const std::size_t n = static_cast<std::size_t>(rect.area());
-    block_.assign(n, nullptr);
-    capacity_.assign(n, 0);
+    list_.assign(n, PixelList{});
     light_.assign(n * 4, 0.0f);
     for (std::size_t i = 0; i < n; ++i) light_[i * 4 + 3] = 1.0f;  // transmittance
     inside_.assign(n, 0);
     last_tag_.assign(n, kNoTag);
-    length_.assign(n, 0);
     queued_.resize(n);  // a pixel is queued at most once at a time
     queued_count_ = 0;
     counts_ = {};
@@ -64,28 +63,9 @@ class TileSweeper {
   // no compositing pass can already have passed it, whatever the tiling. `far`: the face's exact
   // edges where it is tagged kFarFace.
   void project(const FaceSetup& face, float near, const FarFaceEdges& far) {
-    ++counts_.faces_projected;
-    const std::uint32_t tag = face.tag;
-    const FacePlanes<Orthographic> planes(face);
-    // The per-pixel arrays in registers for the face: the entries' stores may alias the
-    // vectors' members, which would otherwise be reloaded every pixel.
-    const Lists lists{block_.data(), length_.data(), capacity_.data(), light_.data()};
-    rasterize_face_spans(
-        face, rect_,
-        [&](int y, int x0, int x1) __attribute__((always_inline)) {
-          const FaceRow<Orthographic> row = planes.row(y);
-          std::size_t p = static_cast<std::size_t>(y - rect_.y0) * rect_.width() + (x0 - rect_.x0);
-          counts_.entries_inserted += static_cast<std::uint64_t>(x1 - x0);  // less any terminated
-          for (int x = x0; x < x1; ++x, ++p) {
-            FaceSample fs = row.at(x);
-            if (!(fs.depth >= near)) [[unlikely]] {
-              fs.depth = near;
-              ++counts_.entries_clamped;
-            }
-            insert(lists, p, fs, tag);
-          }
-        },
-        far);
+    // With termination off an insert need not read the pixel's light at all.
+    if (opaque_below_ > 0) project_face<true>(face, near, far);
+    else project_face<false>(face, near, far);
   }
 
   // Composites every segment whose back entry lies strictly nearer than `depth`: no face
@@ -105,9 +85,9 @@ class TileSweeper {
     std::size_t keep = 0;
     for (std::size_t i = 0; i < queued_count_; ++i) {
       const std::uint32_t p = queued_[i];
-      peak = std::max(peak, length_[p]);
+      peak = std::max(peak, list_[p].length);
       composite_pixel(p, final_below);
-      if (length_[p] >= 2) queued_[keep++] = p;
+      if (list_[p].length >= 2) queued_[keep++] = p;
     }
     counts_.peak_list_length = peak;
     queued_count_ = keep;
@@ -128,8 +108,9 @@ class TileSweeper {
     for (int y = rect_.y0; y < rect_.y1; ++y)
       for (int x = rect_.x0; x < rect_.x1; ++x) {
         const std::size_t p = static_cast<std::size_t>(y - rect_.y0) * w + (x - rect_.x0);
-        counts_.entries_composited += length_[p];  // the final exit: nothing behind it
-        if (block_[p]) blocks_.release(block_[p], capacity_[p]);  // begin() resets the arrays
+        const PixelList& list = list_[p];
+        counts_.entries_composited += list.length;  // the final exit: nothing behind it
+        if (list.block) blocks_.release(list.block, list.capacity);  // begin() resets the lists
         float* out = image.pixel(x, y);
         out[0] = light_[p * 4 + 0];
         out[1] = light_[p * 4 + 1];
@@ -142,16 +123,44 @@ class TileSweeper {
   SweepCounts& counts() { return counts_; }
 
  private:
-  struct Lists {
-    PixelEntry* const* block;
-    std::uint32_t* length;
-    const std::uint32_t* capacity;
-    const float* light;
+  // A pixel's list: its block (nearest first) and how much of it is in use, side by side
+  // because an insert reads all three.
+  struct PixelList {
+    PixelEntry* block = nullptr;
+    std::uint32_t length = 0;
+    std::uint32_t capacity = 0;  // entries the block holds (0: no block)
   };
 
-  [[gnu::always_inline]] void insert(const Lists& l, std::size_t p, const FaceSample& fs, std::uint32_t tag) {
+  template <bool Terminates>
+  void project_face(const FaceSetup& face, float near, const FarFaceEdges& far) {
+    ++counts_.faces_projected;
+    const std::uint32_t tag = face.tag;
+    const FacePlanes<Orthographic> planes(face);
+    // The lists' base in a register for the face: the entries' stores may alias the vector's
+    // members, which would otherwise be reloaded every pixel.
+    PixelList* const lists = list_.data();
+    rasterize_face_spans(
+        face, rect_,
+        [&](int y, int x0, int x1) __attribute__((always_inline)) {
+          const FaceRow<Orthographic> row = planes.row(y);
+          std::size_t p = static_cast<std::size_t>(y - rect_.y0) * rect_.width() + (x0 - rect_.x0);
+          counts_.entries_inserted += static_cast<std::uint64_t>(x1 - x0);  // less any terminated
+          for (int x = x0; x < x1; ++x, ++p) {
+            FaceSample fs = row.at(x);
+            if (!(fs.depth >= near)) [[unlikely]] {
+              fs.depth = near;
+              ++counts_.entries_clamped;
+            }
+            insert<Terminates>(lists, p, fs, tag);
+          }
+        },
+        far);
+  }
+
+  template <bool Terminates>
+  [[gnu::always_inline]] void insert(PixelList* lists, std::size_t p, const FaceSample& fs, std::uint32_t tag) {
     // Everything behind a terminated pixel's composited part would be discarded anyway.
-    if (l.light[p * 4 + 3] <= opaque_below_) [[unlikely]] {
+    if (Terminates && light_[p * 4 + 3] <= opaque_below_) [[unlikely]] {
       ++counts_.entries_terminated;
       --counts_.entries_inserted;
       return;
@@ -159,9 +168,10 @@ class TileSweeper {
 #ifdef ZS_COUNT_INVARIANTS
     assert(!(fs.depth < front_) && "an entry landed before the last compositing front");
 #endif
-    const std::uint32_t n = l.length[p];
-    if (n == l.capacity[p]) [[unlikely]] grow(p);
-    PixelEntry* e = l.block[p];
+    PixelList& list = lists[p];
+    const std::uint32_t n = list.length;
+    if (n == list.capacity) [[unlikely]] grow(list);
+    PixelEntry* e = list.block;
     std::uint32_t at = n;
     if (n > 0 && entry_before(fs.depth, tag, e[n - 1].depth, e[n - 1].tag)) [[unlikely]] {
       do {
@@ -170,7 +180,7 @@ class TileSweeper {
       } while (at > 0 && entry_before(fs.depth, tag, e[at - 1].depth, e[at - 1].tag));
     }
     e[at] = {fs.depth, fs.scalar, tag};
-    l.length[p] = n + 1;
+    list.length = n + 1;
     // A pixel is queued from its second entry on; compositing dequeues it below two, so the
     // step to two is the only one that can find it unqueued.
     if (n + 1 == 2) {
@@ -180,21 +190,21 @@ class TileSweeper {
   }
 
   // A full block is replaced by one twice its size.
-  [[gnu::noinline]] void grow(std::size_t p) {
-    const std::uint32_t old = capacity_[p], capacity = old ? 2 * old : kFirstBlock;
+  [[gnu::noinline]] void grow(PixelList& list) {
+    const std::uint32_t old = list.capacity, capacity = old ? 2 * old : kFirstBlock;
     PixelEntry* block = blocks_.allocate(capacity);
     if (old) {
-      std::copy_n(block_[p], length_[p], block);
-      blocks_.release(block_[p], old);
+      std::copy_n(list.block, list.length, block);
+      blocks_.release(list.block, old);
     }
-    block_[p] = block;
-    capacity_[p] = capacity;
+    list.block = block;
+    list.capacity = capacity;
     list_bytes_ += std::uint64_t(capacity - old) * sizeof(PixelEntry);
   }
 
   void composite_pixel(std::size_t p, float final_below) {
-    const std::uint32_t n = length_[p];
-    PixelEntry* e = block_[p];
+    const std::uint32_t n = list_[p].length;
+    PixelEntry* e = list_[p].block;
     if (n < 2) return;
     if (last_tag_[p] == kNoTag && near_tie(e[0].depth, e[1].depth)) [[unlikely]] {
       if (!order_cluster(p, kAtHead, final_below)) return;
@@ -240,7 +250,7 @@ class TileSweeper {
     last_tag_[p] = last_tag;
     // What is left (a few entries) moves to the front of the block.
     if (i > 0) std::copy(e + i, e + n, e);
-    length_[p] = n - i;
+    list_[p].length = n - i;
     counts_.entries_composited += i;
   }
 
@@ -253,32 +263,53 @@ class TileSweeper {
     // otherwise reload them every segment.
     const int size = segments_.size;
     float* const light = light_.data();
+    const float opaque_below = opaque_below_;
     std::uint64_t integrated = 0;
-    for (int i = 0; i < size; ++i)
-      integrated += composite_segment(light + std::size_t(segments_.ray[i]) * 4, segments_.light[i]);
+    // A ray's segments are queued one after another: its pixel stays in a register for the
+    // run, instead of every segment waiting on the store of the one before.
+    for (int i = 0; i < size;) {
+      const std::uint32_t ray = segments_.ray[i];
+      float* const pixel = light + std::size_t(ray) * 4;
+      PixelLight acc = PixelLight::load(pixel);
+      do {
+        integrated += acc.take(segments_.light[i], opaque_below);
+      } while (++i < size && segments_.ray[i] == ray);
+      acc.store(pixel);
+    }
     counts_.segments_integrated += integrated;
     segments_.size = 0;
   }
 
-  // C += T·L_seg, T *= T_seg on one pixel's (r, g, b, T), in float; false (nothing done) once
-  // the pixel is opaque. One vector operation each where SSE is there.
-  bool composite_segment(float* pixel, const float* segment) const {
+  // One pixel's (r, g, b, T) while segments are composited onto it: C += T·L_seg, T *= T_seg
+  // in float, one vector operation each where SSE is there; take() does nothing (false) once
+  // the pixel is opaque.
+  struct PixelLight {
 #if defined(__SSE2__)
-    const __m128 light = _mm_loadu_ps(pixel);
-    const __m128 t = _mm_shuffle_ps(light, light, _MM_SHUFFLE(3, 3, 3, 3));
-    if (!(_mm_cvtss_f32(t) > opaque_below_)) return false;
-    const __m128 seen = _mm_mul_ps(t, _mm_loadu_ps(segment));
-    // Lane 3 becomes 0 + T·T_seg = T·T_seg exactly (T·T_seg ≥ 0).
-    const __m128 rgb = _mm_and_ps(light, _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1)));
-    _mm_storeu_ps(pixel, _mm_add_ps(rgb, seen));
+    __m128 v;
+    static PixelLight load(const float* p) { return {_mm_loadu_ps(p)}; }
+    void store(float* p) const { _mm_storeu_ps(p, v); }
+    bool take(const float* segment, float opaque_below) {
+      const __m128 t = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
+      if (!(_mm_cvtss_f32(t) > opaque_below)) return false;
+      const __m128 seen = _mm_mul_ps(t, _mm_loadu_ps(segment));
+      // Lane 3 becomes 0 + T·T_seg = T·T_seg exactly (T·T_seg ≥ 0).
+      const __m128 rgb = _mm_and_ps(v, _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1)));
+      v = _mm_add_ps(rgb, seen);
+      return true;
+    }
 #else
-    const float t = pixel[3];
-    if (!(t > opaque_below_)) return false;
-    for (int c = 0; c < 3; ++c) pixel[c] += t * segment[c];
-    pixel[3] = t * segment[3];
+    float v[4];
+    static PixelLight load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+    void store(float* p) const { std::copy(v, v + 4, p); }
+    bool take(const float* segment, float opaque_below) {
+      const float t = v[3];
+      if (!(t > opaque_below)) return false;
+      for (int c = 0; c < 3; ++c) v[c] += t * segment[c];
+      v[3] = t * segment[3];
+      return true;
+    }
 #endif
-    return true;
-  }
+  };
 
   // Near-tied entries (coincident faces of different cells: a zero-volume cell, a seam, a
   // sliver thinner than float resolves, a pair that snapping inverted) reach the list in the
@@ -288,8 +319,8 @@ class TileSweeper {
   // `at`. Decided only when the cluster is complete (all of it below `final_below`), so the
   // order does not depend on when a compositing pass comes: returns false until then.
   bool order_cluster(std::size_t p, std::uint32_t at, float final_below) {
-    PixelEntry* e = block_[p];
-    const std::uint32_t n = length_[p], first = at == kAtHead ? 0 : at + 1;
+    PixelEntry* e = list_[p].block;
+    const std::uint32_t n = list_[p].length, first = at == kAtHead ? 0 : at + 1;
     std::uint32_t end = first;
     while (end < n && near_tie(e[first].depth, e[end].depth)) {
       if (!(e[end].depth < final_below)) return false;
@@ -343,12 +374,10 @@ class TileSweeper {
   const std::array<CellId, 2>* face_cells_;
   float opaque_below_;
   PixelRect rect_;
-  std::vector<PixelEntry*> block_;     // each pixel's list, nearest first
-  std::vector<std::uint32_t> capacity_;  // entries its block holds (0: no block)
+  std::vector<PixelList> list_;
   std::vector<float> light_;          // r, g, b, transmittance per pixel
   std::vector<std::int16_t> inside_;  // boundary crossings so far: > 0 means inside the mesh
   std::vector<std::uint32_t> last_tag_;  // tag of the last composited entry (kNoTag: none)
-  std::vector<std::uint32_t> length_;
   std::vector<std::uint32_t> queued_;  // pixels holding ≥ 2 entries, in first-touch order
   std::size_t queued_count_ = 0;       // how many of queued_ are in use
   SegmentBatch segments_;                // final segments not yet integrated
