@@ -90,6 +90,16 @@ TEST_CASE("validate: planted records fail, each naming its reason", "[reports][v
     r["context"]["load"]["during"] = machine_load_json(machine_load(1.2, 1.0, 1.0), 2);  // 0.2: fine
     REQUIRE(check_record(r).ok());
   }
+  SECTION("not judged: a window too short for the clock ticks to measure") {
+    json r = fresh_record();
+    // 10 ms in which one tick went to another process: 0.93 cores by the counts, and nothing known.
+    r["context"]["load"]["during"] = machine_load_json(machine_load(0.0197, 0.0100, 0.0104), 2);
+    REQUIRE(r["context"]["load"]["during"]["others_cores"].get<double>() > 0.9);
+    REQUIRE(check_record(r).ok());
+    // The same share over half a second is judged.
+    r["context"]["load"]["during"] = machine_load_json(machine_load(0.93, 0.465, 0.5), 2);
+    REQUIRE(check_record(r).has("loaded"));
+  }
   SECTION("missing revision") {
     json r = fresh_record();
     r["context"]["build"]["revision"] = "";

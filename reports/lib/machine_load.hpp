@@ -16,6 +16,10 @@ struct LoadSnapshot {
 
 LoadSnapshot load_snapshot();
 
+// /proc/stat counts in clock ticks (10 ms per CPU): over a shorter window than this, one tick of
+// another process reads as a large share of a core, so such a window says nothing of the load.
+inline constexpr double kShortestJudgedWindowS = 0.5;
+
 struct MachineLoad {
   double wall_s = 0;
   double others_cores = -1;  // mean cores used by other processes (-1: unknown)

@@ -65,7 +65,9 @@ void check_context(const json& context, const RecordCheckOptions& o, RecordVerdi
       const json w = load.value(window, json());
       if (!w.is_object()) continue;
       const json others = w.value("others_cores", json());
-      const bool over = others.is_number() && others.get<double>() > o.loaded_above_cores;
+      const json wall = w.value("wall_s", json());
+      const bool measurable = !(wall.is_number() && wall.get<double>() < o.shortest_judged_window_s);
+      const bool over = measurable && others.is_number() && others.get<double>() > o.loaded_above_cores;
       if (over || w.value("loaded", false)) {
         char why[200];
         if (!over && w.value("disturbed", false))

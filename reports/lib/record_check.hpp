@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/lib/machine_load.hpp"
+
 namespace zs::reports {
 
 struct RecordVerdict {
@@ -25,6 +27,9 @@ struct RecordCheckOptions {
   std::string repository;              // where git answers; empty: the source tree this binary was built from
   std::string renderer_dir = "zsweep";  // what counts as the renderer's code
   double loaded_above_cores = 0.25;
+  // A load window shorter than this (a record whose own run took milliseconds) is not judged
+  // by its others' share: the clock ticks cannot measure it.
+  double shortest_judged_window_s = kShortestJudgedWindowS;
 };
 
 // A parsed record: Google Benchmark JSON (its context's `zsweep_record`) or an envelope.

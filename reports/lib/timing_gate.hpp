@@ -21,9 +21,8 @@ struct GateOptions {
   double sample_s = 0.3;      // the window measured before a block
   double max_wait_s = 90;     // then the block runs anyway, and its record says so
   int max_retries = 2;        // reruns of a block measured above the limit
-  // /proc/stat counts in clock ticks (10 ms per CPU): shorter blocks are judged by the window
-  // before them only.
-  double min_judged_block_s = 0.5;
+  // Shorter blocks are judged by the window before them only.
+  double min_judged_block_s = kShortestJudgedWindowS;
   // Involuntary switches per second of kept blocks above which the timings count as disturbed
   // (and the record `loaded`): a timed thread alone on its core is preempted only by the odd
   // kernel thread; one sharing it is preempted every time slice. When a run's threads fill
