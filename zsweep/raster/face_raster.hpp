@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cstdint>
 
@@ -13,7 +14,8 @@
 namespace zs {
 
 // Pixels whose centres can lie inside the snapped triangle X, Y, clipped to `clip`.
-inline PixelRect face_pixel_bounds(const std::int32_t (&X)[3], const std::int32_t (&Y)[3], const PixelRect& clip) {
+[[gnu::always_inline]] inline PixelRect face_pixel_bounds(const std::int32_t (&X)[3], const std::int32_t (&Y)[3],
+                                                          const PixelRect& clip) {
   const std::int64_t minx = std::min({X[0], X[1], X[2]}), maxx = std::max({X[0], X[1], X[2]});
   const std::int64_t miny = std::min({Y[0], Y[1], Y[2]}), maxy = std::max({Y[0], Y[1], Y[2]});
   // Centre of pixel i is i·S + S/2: the first i with centre ≥ min is ceil((min − S/2)/S).
@@ -28,7 +30,9 @@ inline PixelRect face_pixel_bounds(const std::int32_t (&X)[3], const std::int32_
   return {std::max(clip.x0, first(minx)), std::max(clip.y0, first(miny)), std::min(clip.x1, last(maxx) + 1),
           std::min(clip.y1, last(maxy) + 1)};
 }
-inline PixelRect face_pixel_bounds(const FaceSetup& f, const PixelRect& clip) { return face_pixel_bounds(f.X, f.Y, clip); }
+[[gnu::always_inline]] inline PixelRect face_pixel_bounds(const FaceSetup& f, const PixelRect& clip) {
+  return face_pixel_bounds(f.X, f.Y, clip);
+}
 
 // The far path: the same rows from 128-bit edge functions (rare: extreme zooms only).
 template <class Span>
@@ -53,6 +57,8 @@ void rasterize_far_face_spans(const FarFaceEdges& e, const PixelRect& r, Span&& 
 // (a triangle's covered centres in a row are contiguous: where the three edges' bounds meet).
 // `far`: the face's exact edges, read for faces tagged kFarFace. Always inlined, with its span
 // body, into the caller's per-face function: a call per row would cost more than the row.
+inline constexpr std::int64_t kNarrowFace = 8;  // pixels: below this, testing each beats dividing
+
 template <class Span>
 [[gnu::always_inline]] inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span&& span,
                                                         const FarFaceEdges& far) {
@@ -80,6 +86,25 @@ template <class Span>
   // row, exact, and cheaper than stepping pixel by pixel to the run's ends (two mispredicted
   // branches a row).
   const std::int64_t w = r.width();
+  if (w <= kNarrowFace) {
+    // A narrow face (most, on a large mesh): each centre of the row tested directly, without
+    // branches: inside all three edges iff none of the three values is negative.
+    for (int y = r.y0; y < r.y1; ++y) {
+      std::int64_t e0 = row[0], e1 = row[1], e2 = row[2];
+      std::uint32_t covered = 0;
+      for (int k = 0; k < w; ++k) {
+        covered |= std::uint32_t((e0 | e1 | e2) >= 0) << k;
+        e0 += step_x[0];
+        e1 += step_x[1];
+        e2 += step_x[2];
+      }
+      if (covered) span(y, r.x0 + std::countr_zero(covered), r.x0 + std::bit_width(covered));
+      row[0] += step_y[0];
+      row[1] += step_y[1];
+      row[2] += step_y[2];
+    }
+    return;
+  }
   for (int y = r.y0; y < r.y1; ++y) {
     std::int64_t lo = 0, hi = w;
     for (int i = 0; i < 3; ++i) {

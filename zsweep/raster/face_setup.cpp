@@ -7,17 +7,24 @@
 namespace zs {
 namespace {
 
-// Plane v = va + vx·(x − xa) + vy·(y − ya) through three screen points carrying value v.
-// A degenerate (zero unsnapped area) triangle gets a constant plane.
+// Plane v = va + vx·(x − xa) + vy·(y − ya) through three screen points carrying value v, for
+// two values at once (they share the triangle). A degenerate (zero unsnapped area) triangle gets
+// constant planes.
 struct PlaneFit {
   double vx = 0, vy = 0;
 };
-PlaneFit fit_plane(const Vec3& a, const Vec3& b, const Vec3& c, double va, double vb, double vc) {
+std::array<PlaneFit, 2> fit_planes(const Vec3& a, const Vec3& b, const Vec3& c, const double (&va)[2],
+                                   const double (&vb)[2], const double (&vc)[2]) {
   const double e1x = b.x - a.x, e1y = b.y - a.y, e2x = c.x - a.x, e2y = c.y - a.y;
   const double det = e1x * e2y - e1y * e2x;
   if (det == 0) return {};
-  const double d1 = vb - va, d2 = vc - va;
-  return {(d1 * e2y - d2 * e1y) / det, (e1x * d2 - e2x * d1) / det};
+  const double inv = 1.0 / det;
+  std::array<PlaneFit, 2> fits;
+  for (int k = 0; k < 2; ++k) {
+    const double d1 = vb[k] - va[k], d2 = vc[k] - va[k];
+    fits[k] = {(d1 * e2y - d2 * e1y) * inv, (e1x * d2 - e2x * d1) * inv};
+  }
+  return fits;
 }
 
 // The same edge functions (and top-left rule) as rasterize_face_spans, expanded about the
@@ -57,7 +64,7 @@ bool set_up_face(const ViewSetup& view, FaceId f, FaceSetup& fs, FarFaceEdges& f
   }
   FaceCorners corners(view, v);
   const int ar = corners.orientation();
-  if (ar == 0 || corners.off_screen(view.width, view.height)) return false;
+  if (ar == 0 || corners.off_screen()) return false;
   Vec3 pa = corners.p[0], pb = corners.p[1], pc = corners.p[2];
   std::int32_t* X = corners.X;
   std::int32_t* Y = corners.Y;
@@ -91,16 +98,16 @@ bool set_up_face(const ViewSetup& view, FaceId f, FaceSetup& fs, FarFaceEdges& f
   const bool ortho = view.orthographic;
   auto q_of = [&](const Vec3& p) { return ortho ? p.z : 1.0 / p.z; };
   auto p_of = [&](const Vec3& p, double s) { return ortho ? s : s / p.z; };
-  const PlaneFit qf = fit_plane(pa, pb, pc, q_of(pa), q_of(pb), q_of(pc));
-  const PlaneFit pf = fit_plane(pa, pb, pc, p_of(pa, sa), p_of(pb, sb), p_of(pc, sc));
+  const double va[2] = {q_of(pa), p_of(pa, sa)}, vb[2] = {q_of(pb), p_of(pb, sb)}, vc[2] = {q_of(pc), p_of(pc, sc)};
+  const auto [qf, pf] = fit_planes(pa, pb, pc, va, vb, vc);
   // The reference point is near the snapped vertex 0: evaluate the true planes there.
   const double xa = plane_origin(X[0]), ya = plane_origin(Y[0]);
   fs.qx = static_cast<float>(qf.vx);
   fs.qy = static_cast<float>(qf.vy);
-  fs.qa = static_cast<float>(q_of(pa) + qf.vx * (xa - pa.x) + qf.vy * (ya - pa.y));
+  fs.qa = static_cast<float>(va[0] + qf.vx * (xa - pa.x) + qf.vy * (ya - pa.y));
   fs.px = static_cast<float>(pf.vx);
   fs.py = static_cast<float>(pf.vy);
-  fs.pa = static_cast<float>(p_of(pa, sa) + pf.vx * (xa - pa.x) + pf.vy * (ya - pa.y));
+  fs.pa = static_cast<float>(va[1] + pf.vx * (xa - pa.x) + pf.vy * (ya - pa.y));
   fs.tag = static_cast<std::uint32_t>(f) | flags;
   return true;
 }

@@ -16,20 +16,24 @@
 
 namespace zs {
 
-// A face's three corners on screen, in the order given, snapped (clamped to the guard band).
+// A face's three corners on screen, in the order given: their positions, and the snapped
+// corners and off-screen codes the view set up per vertex.
 struct FaceCorners {
   Vec3 p[3];
   std::int32_t X[3], Y[3];
+  std::uint32_t all, any;  // the corners' SnappedVertex codes, and-ed and or-ed
   bool far;  // a corner beyond the guard band: coverage needs FarFaceEdges
 
-  FaceCorners(const ViewSetup& view, const std::array<VertexId, 3>& v) {
+  FaceCorners(const ViewSetup& view, const std::array<VertexId, 3>& v) : all(~0u), any(0) {
     for (int i = 0; i < 3; ++i) {
       p[i] = view.screen[v[i]];
-      X[i] = snap(p[i].x);
-      Y[i] = snap(p[i].y);
+      const SnappedVertex& s = view.snapped[v[i]];
+      X[i] = s.X;
+      Y[i] = s.Y;
+      all &= s.code;
+      any |= s.code;
     }
-    far = beyond_guard(p[0].x) || beyond_guard(p[1].x) || beyond_guard(p[2].x) || beyond_guard(p[0].y) ||
-          beyond_guard(p[1].y) || beyond_guard(p[2].y);
+    far = (any & SnappedVertex::kBeyondGuard) != 0;
   }
   // The corners snapped without the guard band's clamp (up to ±2^40 pixels).
   void far_coordinates(std::int64_t (&FX)[3], std::int64_t (&FY)[3]) const {
@@ -49,10 +53,8 @@ struct FaceCorners {
     const std::int64_t a = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
     return (a > 0) - (a < 0);
   }
-  bool off_screen(int width, int height) const {
-    return std::max({p[0].x, p[1].x, p[2].x}) < 0 || std::min({p[0].x, p[1].x, p[2].x}) > width ||
-           std::max({p[0].y, p[1].y, p[2].y}) < 0 || std::min({p[0].y, p[1].y, p[2].y}) > height;
-  }
+  // All three corners beyond one side of the screen.
+  bool off_screen() const { return (all & SnappedVertex::kOffScreen) != 0; }
 };
 
 // Depth of the nearest of three vertices, never negative (a face's sweep key). Rounding to float

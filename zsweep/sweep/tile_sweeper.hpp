@@ -136,9 +136,10 @@ class TileSweeper {
     ++counts_.faces_projected;
     const std::uint32_t tag = face.tag;
     const FacePlanes<Orthographic> planes(face);
-    // The lists' base in a register for the face: the entries' stores may alias the vector's
+    // The arrays' bases in registers for the face: the entries' stores may alias the vectors'
     // members, which would otherwise be reloaded every pixel.
     PixelList* const lists = list_.data();
+    const float* const light = light_.data();
     rasterize_face_spans(
         face, rect_,
         [&](int y, int x0, int x1) __attribute__((always_inline)) {
@@ -151,16 +152,17 @@ class TileSweeper {
               fs.depth = near;
               ++counts_.entries_clamped;
             }
-            insert<Terminates>(lists, p, fs, tag);
+            insert<Terminates>(lists, light, p, fs, tag);
           }
         },
         far);
   }
 
   template <bool Terminates>
-  [[gnu::always_inline]] void insert(PixelList* lists, std::size_t p, const FaceSample& fs, std::uint32_t tag) {
+  [[gnu::always_inline]] void insert(PixelList* lists, const float* light, std::size_t p, const FaceSample& fs,
+                                     std::uint32_t tag) {
     // Everything behind a terminated pixel's composited part would be discarded anyway.
-    if (Terminates && light_[p * 4 + 3] <= opaque_below_) [[unlikely]] {
+    if (Terminates && light[p * 4 + 3] <= opaque_below_) [[unlikely]] {
       ++counts_.entries_terminated;
       --counts_.entries_inserted;
       return;
