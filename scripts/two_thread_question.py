@@ -12,6 +12,11 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
     serial fraction); the measured speedup of the frame and of the sweep alone;
   - the sweep's CPU against its wall time per worker (sum of the tiles' thread CPU over the sweep's
     makespan): below 1 means the worker was off the CPU (another process, an uneven vCPU);
+  - the cores' own speeds: the 1-thread run repeated pinned to each of the first two cores this
+    process may use (taskset), in the same round, and the sweep speedup they allow — two workers
+    that take tiles as they free up finish the sweep in 1 / (1/s_a + 1/s_b) of the time, s_a and s_b
+    the pinned 1-thread sweeps, so the bound is s_1 · (1/s_a + 1/s_b) with s_1 the unpinned one
+    (2 when both cores are as fast as the one the 1-thread run got);
   - the load imbalance of the sweep (Ma), page faults per frame, and the per-thread task clock,
     context switches and migrations of the last frame from perf software events;
   - the worker pool's threads started (pool_threads_started): a 2-thread run starts its one pool
@@ -33,8 +38,9 @@ import sys
 import tempfile
 
 
-def run_case(binary, dataset, size, threads, views, stats_path):
-    cmd = [binary, "render", dataset, "--size", str(size), "--threads", str(threads), "--turntable", str(views),
+def run_case(binary, dataset, size, threads, views, stats_path, core=None):
+    pin = [] if core is None else ["taskset", "-c", str(core)]
+    cmd = pin + [binary, "render", dataset, "--size", str(size), "--threads", str(threads), "--turntable", str(views),
            "--tiling", f"{max(1, round(size / 32))}x{max(1, round(size / 32))}", "--stats", stats_path,
            "--counters", "--counter-backend", "perf-sw", "--events", "task-clock,context-switches,cpu-migrations"]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -69,6 +75,11 @@ def summarise(record):
     }
 
 
+def core_bound(sweep_one, sweep_a, sweep_b):
+    """The sweep speedup two cores allow that sweep a 1-thread frame in sweep_a and sweep_b."""
+    return sweep_one * (1 / sweep_a + 1 / sweep_b)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("binary")
@@ -78,6 +89,9 @@ def main():
     ap.add_argument("--json", help="write every run's summary here")
     a = ap.parse_args()
     cases = [(c.split(":")[0], int(c.split(":")[1])) for c in a.cases.split(",")]
+    cores = sorted(os.sched_getaffinity(0))[:2]
+    if len(cores) < 2:
+        sys.exit("two_thread_question.py: needs two cores to run on, has " + str(len(cores)))
     runs = {}
     with tempfile.TemporaryDirectory() as tmp:
         for rnd in range(a.rounds):
@@ -86,12 +100,21 @@ def main():
                 for p in (1, 2):
                     s = summarise(run_case(a.binary, ds, size, p, a.views, os.path.join(tmp, "stats.json")))
                     runs.setdefault((ds, size, p), []).append(s)
+                for core in cores:
+                    s = summarise(run_case(a.binary, ds, size, 1, a.views, os.path.join(tmp, "stats.json"), core))
+                    runs.setdefault((ds, size, f"1@{core}"), []).append(s)
     print("| case | p | frame s | set-up s | cull s | sweep s | outside-sweep share | bound, sweep halved | speedup | "
-          "sweep speedup | sweep CPU/wall per worker | faults/frame |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "sweep speedup | sweep CPU/wall per worker | faults/frame | 1-thread sweep s, pinned to core "
+          + " / ".join(str(c) for c in cores) + " | sweep speedup the cores allow |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for ds, size in cases:
         med = lambda p, k: statistics.median(s[k] for s in runs[(ds, size, p)])
         one, sweep_one = med(1, "frame_s"), med(1, "sweep_s")
+        pinned = [med(f"1@{c}", "sweep_s") for c in cores]
+        # Per round, as the cores' speeds drift between rounds; then the median.
+        allowed = statistics.median(
+            core_bound(r1["sweep_s"], ra["sweep_s"], rb["sweep_s"])
+            for r1, ra, rb in zip(runs[(ds, size, 1)], runs[(ds, size, f"1@{cores[0]}")], runs[(ds, size, f"1@{cores[1]}")]))
         for p in (1, 2):
             last = runs[(ds, size, p)][-1]
             ratio = ", ".join(f"{v:.2f}" for v in last["sweep_cpu_over_wall_by_worker"].values() if v is not None)
@@ -100,7 +123,8 @@ def main():
             print(f"| {ds} {size} | {p} | {med(p, 'frame_s'):.4f} | {med(p, 'setup_s'):.4f} | {med(p, 'cull_s'):.4f} | "
                   f"{med(p, 'sweep_s'):.4f} | {outside / med(p, 'frame_s'):.3f} | {bound:.2f} | "
                   f"{one / med(p, 'frame_s'):.2f} | {sweep_one / med(p, 'sweep_s'):.2f} | {ratio} | "
-                  f"{med(p, 'page_faults_per_frame'):.0f} |")
+                  f"{med(p, 'page_faults_per_frame'):.0f} | "
+                  + (" / ".join(f"{t:.4f}" for t in pinned) + f" | {allowed:.2f} |" if p == 2 else "| |"))
     every = [s for v in runs.values() for s in v]
     revisions = sorted({s["revision"][:12] + (" (dirty)" if s["dirty"] else "") for s in every})
     others = [s["others_cores"] for s in every if s["others_cores"] is not None]

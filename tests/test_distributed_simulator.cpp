@@ -230,3 +230,37 @@ TEST_CASE("the distributed records' kinds are known to the schema", "[report]") 
   REQUIRE(problems.size() == 1);
   REQUIRE(problems[0] == "results.per_rank: missing (expected array)");
 }
+
+TEST_CASE("a distributed-check record claims its checks only when it made some", "[report]") {
+  const nlohmann::json model = {{"latency_s", 1e-6}, {"bandwidth_bytes_per_s", 1e10}, {"counter_local_s", 1e-7},
+                                {"counter_remote_s", 1e-7}, {"counter_service_s", 1e-7}, {"source", "test"}};
+  const nlohmann::json check = {{"record", "r.json"}, {"ranks", 2}, {"threads", 1}, {"scheduler", "dynamic"},
+                                {"transfer", "isend"}, {"measured_s", 1.0}, {"predicted_s", 1.1},
+                                {"relative_error", 0.1}, {"measured_communication_share", 0.01}, {"others_cores", 0.0}};
+  auto problems_with = [&](nlohmann::json checks, nlohmann::json within) {
+    const nlohmann::json results = {
+        {"model", model},
+        {"trace", {{"tiles", 4}, {"frames", 1}, {"work_s", 1.0}, {"setup_s", 0.1}, {"setup_serial_fraction", 0.5},
+                   {"one_thread_frame_s", 1.1}}},
+        {"scheduler", "dynamic"}, {"transfer", "isend"}, {"checks", checks},
+        {"checks_within_15_percent", within}, {"predictions", nlohmann::json::array()}};
+    const nlohmann::json report = make_report("distributed-check", current_context("test"),
+                                              {{"dataset", "x"}, {"camera", nlohmann::json::object()},
+                                               {"options", nlohmann::json::object()}},
+                                              results);
+    std::vector<std::string> found;
+    for (const std::string& p : validate_report(report))
+      if (p.find("checks_within_15_percent") != std::string::npos) found.push_back(p);
+    return found;
+  };
+  const nlohmann::json none = nlohmann::json::array(), one = nlohmann::json::array({check});
+  REQUIRE(problems_with(none, nullptr).empty());
+  REQUIRE(problems_with(one, true).empty());
+  REQUIRE(problems_with(one, false).empty());
+  const auto vacuous = problems_with(none, true);
+  REQUIRE(vacuous.size() == 1);
+  REQUIRE(vacuous[0] == "results.checks_within_15_percent: a boolean with no checks (null expected)");
+  const auto unjudged = problems_with(one, nullptr);
+  REQUIRE(unjudged.size() == 1);
+  REQUIRE(unjudged[0] == "results.checks_within_15_percent: null with checks made");
+}

@@ -235,7 +235,7 @@ int cmd_mpi_predict(int argc, char** argv) {
                   {"scheduler", scheduler_name(o.scheduler)},
                   {"transfer", args.str("transfer")},
                   {"checks", checks},
-                  {"checks_within_15_percent", all_within},
+                  {"checks_within_15_percent", checks.empty() ? json(nullptr) : json(all_within)},  // null: nothing checked
                   {"predictions", predictions}};
   std::printf("%s\n", results.dump(2).c_str());
   if (args.has("out")) {

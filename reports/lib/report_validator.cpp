@@ -12,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-enum class Type { Object, Array, String, Number, Integer, Boolean, NumberOrInf, NumberOrNull, IntegerOrNull, StringOrNull };
+enum class Type { Object, Array, String, Number, Integer, Boolean, NumberOrInf, NumberOrNull, IntegerOrNull, StringOrNull, BooleanOrNull };
 
 const char* type_word(Type t) {
   switch (t) {
@@ -26,6 +26,7 @@ const char* type_word(Type t) {
     case Type::NumberOrNull: return "number or null";
     case Type::IntegerOrNull: return "integer or null";
     case Type::StringOrNull: return "string or null";
+    case Type::BooleanOrNull: return "boolean or null";
   }
   return "?";
 }
@@ -42,6 +43,7 @@ bool has_type(const json& v, Type t) {
     case Type::NumberOrNull: return v.is_number() || v.is_null();
     case Type::IntegerOrNull: return v.is_number_integer() || v.is_null();
     case Type::StringOrNull: return v.is_string() || v.is_null();
+    case Type::BooleanOrNull: return v.is_boolean() || v.is_null();
   }
   return false;
 }
@@ -332,7 +334,13 @@ class Checker {
     }
     one_of(r, at, "scheduler", scheduler_names());
     one_of(r, at, "transfer", {"isend", "gather"});
-    field(r, at, "checks_within_15_percent", Type::Boolean);
+    // Null exactly when nothing was checked: "every check within" is no claim about zero checks.
+    if (const json* w = field(r, at, "checks_within_15_percent", Type::BooleanOrNull)) {
+      const json* checks = r.contains("checks") && r["checks"].is_array() ? &r["checks"] : nullptr;
+      if (checks && checks->empty() != w->is_null())
+        problems.push_back(join(at, "checks_within_15_percent") +
+                           (checks->empty() ? ": a boolean with no checks (null expected)" : ": null with checks made"));
+    }
     objects(r, at, "checks", [&](const json& c, const std::string& cp) {
       field(c, cp, "record", Type::String);
       fields(c, cp, {"ranks", "threads"}, Type::Integer);
