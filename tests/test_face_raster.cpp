@@ -67,6 +67,7 @@ TEST_CASE("span rasteriser: exactly the centres the edge functions cover, random
   // Vertices out to the guard band (±2^13 pixels), where edge functions reach ~2^61.
   std::uniform_int_distribution<std::int32_t> far(-(1 << 29), 1 << 29);
   std::uint64_t covered = 0;
+  int narrow = 0, wide = 0;  // faces taking each of the rasteriser's two row paths
   for (int k = 0; k < 5000; ++k) {
     FaceSetup f;
     switch (k % 5) {
@@ -93,10 +94,14 @@ TEST_CASE("span rasteriser: exactly the centres the edge functions cover, random
     const int cx = corner(rng), cy = corner(rng);
     const PixelRect clip{cx, cy, cx + extent(rng), cy + extent(rng)};
     require_exact(f, clip);
+    if (const PixelRect r = face_pixel_bounds(f, clip); !r.empty()) ++(r.width() <= kNarrowFace ? narrow : wide);
     for (int y = clip.y0; y < clip.y1; ++y)
       for (int x = clip.x0; x < clip.x1; ++x) covered += covered_by_definition(f, x, y);
   }
   REQUIRE(covered > 10000);  // the clips did meet the triangles
+  // Both row paths (per-centre tests for narrow faces, divisions for wide ones) were checked.
+  REQUIRE(narrow > 500);
+  REQUIRE(wide > 500);
 }
 
 TEST_CASE("span rasteriser: faces sharing an edge cover each centre of their union once", "[raster]") {
