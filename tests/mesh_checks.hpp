@@ -84,11 +84,13 @@ inline void check_topology_invariants(const TetMesh& mesh, const MeshTopology& t
   CHECK(topo.nonmanifold_faces == 0);
 
   std::size_t boundary = 0;
-  bool faces_sorted = true, cells_hold_faces = true;
+  bool faces_sorted = true, cells_hold_faces = true, cells_ascending = true;
   for (std::size_t f = 0; f < nf; ++f) {
     const auto& v = topo.faces[f];
     faces_sorted &= v[0] < v[1] && v[1] < v[2] && (f == 0 || topo.faces[f - 1] < v);
     boundary += topo.is_boundary(static_cast<FaceId>(f));
+    // Ascending cell ids (a boundary face's kNoCell last): fixed by the mesh, not by the threads.
+    cells_ascending &= topo.face_cells[f][0] < topo.face_cells[f][1];
     for (CellId c : topo.face_cells[f]) {
       if (c == kNoCell) continue;
       const Tet& t = mesh.tets[c];
@@ -97,6 +99,7 @@ inline void check_topology_invariants(const TetMesh& mesh, const MeshTopology& t
   }
   CHECK(faces_sorted);
   CHECK(cells_hold_faces);
+  CHECK(cells_ascending);
   CHECK(boundary == topo.boundary_faces);
   CHECK(4 * mesh.cell_count() == 2 * (nf - boundary) + boundary);
 

@@ -34,7 +34,7 @@ const TransferFunction kLowEmpty{{0.0, 0.35, 0.5, 1.0},
 Phases run_phases(int workers) {
   const ConcurrencyScope scope(workers);
   GridFieldSpec g;
-  g.nx = g.ny = g.nz = 5;
+  g.nx = g.ny = g.nz = 8;  // over 4 of build_topology's 1024-vertex chunks once subdivided
   g.jitter = 0.3;
   Phases p;
   p.mesh = subdivide_1to8(generate_grid_field(g));
@@ -67,6 +67,7 @@ bool same_bytes(const A& a, const B& b) {
 
 TEST_CASE("the set-up phases give identical arrays on every worker count", "[renderer][determinism]") {
   const Phases one = run_phases(1);
+  REQUIRE(one.mesh.vertex_count() > 4 * 1024);
   REQUIRE(one.empty.cells_skipped > 0);
   REQUIRE(one.bins.size() > one.view.face_count / 4);
   REQUIRE(one.undrawn > 0);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -55,5 +56,17 @@ struct BigBufferAllocator {
 
 template <class T>
 using BigVector = std::vector<T, BigBufferAllocator<T>>;
+
+// The same hint for a std::vector whose type is fixed elsewhere (a mesh's arrays): reserve
+// `n` elements, then ask for huge pages on the 2 MiB-aligned part of the block before anything
+// touches it, so the resize that follows faults it in 2 MiB at a time.
+template <class T, class A>
+void reserve_huge_pages(std::vector<T, A>& v, std::size_t n) {
+  v.reserve(n);
+  constexpr std::uintptr_t kHuge = BigBufferAllocator<T>::kHugePage;
+  const auto lo = (reinterpret_cast<std::uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
+  const auto hi = (reinterpret_cast<std::uintptr_t>(v.data() + v.capacity())) & ~(kHuge - 1);
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
 
 }  // namespace zs

@@ -33,6 +33,25 @@ std::array<VertexId, 3> sorted_face(const Tet& t, int opposite) {
   return f;
 }
 
+// The uses of cell c's faces whose smallest vertex is v (v a vertex of c). Only the cell's
+// smallest vertex is the smallest of any face containing it (three faces); its second smallest
+// is that of one face, the one opposite the smallest; the other two vertices head no face.
+void gather_bucket_uses(const Tet& t, CellId c, VertexId v, std::vector<FaceUse>& out) {
+  int lowest = 0;
+  for (int k = 1; k < 4; ++k)
+    if (t[k] < t[lowest]) lowest = k;
+  if (t[lowest] == v) {
+    for (int k = 0; k < 4; ++k)
+      if (k != lowest) {
+        const auto f = sorted_face(t, k);
+        out.push_back({f[1], f[2], c * 4 + static_cast<std::uint32_t>(k)});
+      }
+    return;
+  }
+  const auto f = sorted_face(t, lowest);
+  if (f[0] == v) out.push_back({f[1], f[2], c * 4 + static_cast<std::uint32_t>(lowest)});
+}
+
 // The face opposite local vertex k, in an order whose normal points out of a positively
 // oriented tet.
 constexpr int kOutwardFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
@@ -154,79 +173,99 @@ MeshTopology build_topology(const TetMesh& mesh) {
   const std::size_t nc = mesh.cell_count();
   MeshTopology topo;
 
-  // 1. Bucket the 4·nc face occurrences by their smallest vertex (a parallel counting sort).
-  std::vector<std::uint64_t> count(nv, 0);
-  parallel_for(0, nc, 16384, [&](const auto& r) {
-    for (std::size_t c = r.begin(); c != r.end(); ++c)
-      for (int k = 0; k < 4; ++k) bump(count[sorted_face(mesh.tets[c], k)[0]]);
-  });
-  const std::vector<std::uint64_t> bucket = exclusive_prefix(count);
-  BigVector<FaceUse> uses(bucket.back());
-  std::copy(bucket.begin(), bucket.end() - 1, count.begin());  // now each bucket's cursor
-  parallel_for(0, nc, 16384, [&](const auto& r) {
-    for (std::size_t c = r.begin(); c != r.end(); ++c)
-      for (int k = 0; k < 4; ++k) {
-        const auto f = sorted_face(mesh.tets[c], k);
-        uses[bump(count[f[0]])] = {f[1], f[2], static_cast<std::uint32_t>(c * 4 + k)};
-      }
-  });
+  // 1. Use sets first: a face belongs to the bucket of its smallest vertex, and only that
+  // vertex's cells can hold it, so each bucket is gathered from one row into a small buffer
+  // instead of a 4·nc array of face uses written out and read back.
+  topo.vertex_cells = cell_use_sets(mesh);
 
-  // 2. Sort each bucket (cell_local breaks every tie, so the order no longer depends on the
-  // threads) and count its distinct faces, in parallel.
-  std::vector<std::uint64_t> unique(nv, 0);
-  parallel_for(0, nv, 4096, [&](const auto& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      auto* b = uses.data() + bucket[v];
-      auto* e = uses.data() + bucket[v + 1];
-      std::sort(b, e);
-      std::uint64_t u = 0;
-      for (auto* p = b; p != e; ++p)
-        if (p == b || !p->same_face(p[-1])) ++u;
-      unique[v] = u;
-    }
-  });
-  const std::vector<std::uint64_t> first_face = exclusive_prefix(unique);
-  const std::size_t nf = first_face.back();
+  // 2. Buckets in chunks of consecutive vertices. Faces are numbered in vertex order, so a chunk
+  // can write its faces once the chunks before it have counted theirs: it gathers and sorts its
+  // buckets once, waits for where its predecessor's faces end, publishes where its own end, and
+  // writes. Chunks are claimed in order, so the one waited for is running or done.
+  constexpr std::size_t kChunk = 1024;  // vertices: a chunk's uses stay in cache until written
+  const std::size_t chunks = (nv + kChunk - 1) / kChunk;
+  auto chunk_rows = [&](std::size_t i) { return IndexRange{i * kChunk, std::min(nv, (i + 1) * kChunk)}; };
+  std::size_t most_uses = 0;  // a chunk's uses, bounded by 3 per (vertex, cell): buffers never grow
+  for (std::size_t i = 0; i < chunks; ++i) {
+    const IndexRange r = chunk_rows(i);
+    most_uses = std::max<std::size_t>(most_uses, 3 * (topo.vertex_cells.offsets[r.hi] - topo.vertex_cells.offsets[r.lo]));
+  }
+  constexpr std::uint64_t kUncounted = ~std::uint64_t(0);
+  std::vector<std::atomic<std::uint64_t>> faces_before(chunks + 1);  // [i]: faces of chunks < i
+  faces_before[0].store(0);
+  for (std::size_t i = 1; i <= chunks; ++i) faces_before[i].store(kUncounted);
 
-  // 3. Number the faces in bucket order and record their cells: a face's uses are adjacent in
-  // its bucket, so how many cells share it is known when its run ends.
-  topo.faces.resize(nf);
-  topo.face_cells.resize(nf);
+  // Sized as if no face were shared (each has one use at least); pages never written are never
+  // touched, and the size drops to the count once every chunk has published.
+  topo.faces.resize(4 * nc);
+  topo.face_cells.resize(4 * nc);
   topo.cell_faces.resize(nc);
-  std::atomic<std::size_t> boundary{0}, nonmanifold{0};
-  parallel_for(0, nv, 4096, [&](const auto& r) {
+  std::atomic<std::size_t> next_chunk{0}, boundary{0}, nonmanifold{0};
+  const int workers = static_cast<int>(std::min<std::size_t>(chunks, std::max(1, current_concurrency())));
+  WorkerPool::shared().run(std::max(1, workers), [&](int) {
+    // Scratch allocated before any chunk is claimed: nothing after a claim can throw, so a
+    // chunk waited for always publishes.
+    std::vector<FaceUse> uses;
+    uses.reserve(most_uses);
+    std::vector<std::uint32_t> bucket_end(kChunk);
     std::size_t my_boundary = 0, my_nonmanifold = 0;
     auto close_face = [&](int sharing) {
       my_boundary += sharing == 1;
       my_nonmanifold += sharing > 2;
     };
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      std::uint64_t f = first_face[v] - 1;
-      int sharing = 0;
-      for (std::uint64_t i = bucket[v]; i < bucket[v + 1]; ++i) {
-        const FaceUse& u = uses[i];
-        if (i == bucket[v] || !u.same_face(uses[i - 1])) {
-          if (i != bucket[v]) close_face(sharing);
-          ++f;
-          topo.faces[f] = {static_cast<VertexId>(v), u.mid, u.hi};
-          topo.face_cells[f] = {kNoCell, kNoCell};
-          sharing = 0;
-        }
-        const CellId cell = u.cell_local / 4;
-        if (sharing < 2) topo.face_cells[f][sharing] = cell;
-        ++sharing;
-        topo.cell_faces[cell][u.cell_local % 4] = static_cast<FaceId>(f);
+    for (std::size_t i; (i = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+      const IndexRange r = chunk_rows(i);
+      uses.clear();
+      std::uint64_t distinct = 0;
+      for (std::size_t v = r.lo; v != r.hi; ++v) {
+        constexpr std::size_t kAhead = 2;  // rows: a row's cells are scattered, so fetch early
+        if (v + kAhead < nv)
+          for (CellId c : topo.vertex_cells.row(v + kAhead)) __builtin_prefetch(&mesh.tets[c]);
+        const std::size_t begin = uses.size();
+        for (CellId c : topo.vertex_cells.row(v)) gather_bucket_uses(mesh.tets[c], c, static_cast<VertexId>(v), uses);
+        // cell_local breaks every tie: the order does not depend on the threads.
+        std::sort(uses.begin() + static_cast<std::ptrdiff_t>(begin), uses.end());
+        for (std::size_t k = begin; k < uses.size(); ++k) distinct += k == begin || !uses[k].same_face(uses[k - 1]);
+        bucket_end[v - r.lo] = static_cast<std::uint32_t>(uses.size());
       }
-      if (bucket[v + 1] != bucket[v]) close_face(sharing);
+      std::atomic<std::uint64_t>& mine = faces_before[i];
+      mine.wait(kUncounted, std::memory_order_acquire);
+      const std::uint64_t first = mine.load(std::memory_order_acquire);
+      faces_before[i + 1].store(first + distinct, std::memory_order_release);
+      faces_before[i + 1].notify_all();
+
+      // A face's uses are adjacent in its bucket, so how many cells share it is known when its
+      // run ends.
+      std::uint64_t f = first - 1;
+      std::size_t k = 0;
+      for (std::size_t v = r.lo; v != r.hi; ++v) {
+        int sharing = 0;
+        for (const std::size_t end = bucket_end[v - r.lo], begin = k; k < end; ++k) {
+          const FaceUse& u = uses[k];
+          if (k == begin || !u.same_face(uses[k - 1])) {
+            if (k != begin) close_face(sharing);
+            ++f;
+            topo.faces[f] = {static_cast<VertexId>(v), u.mid, u.hi};
+            topo.face_cells[f] = {kNoCell, kNoCell};
+            sharing = 0;
+          }
+          const CellId cell = u.cell_local / 4;
+          if (sharing < 2) topo.face_cells[f][sharing] = cell;
+          ++sharing;
+          topo.cell_faces[cell][u.cell_local % 4] = static_cast<FaceId>(f);
+        }
+        if (sharing) close_face(sharing);
+      }
     }
     boundary += my_boundary;
     nonmanifold += my_nonmanifold;
   });
+  const std::size_t nf = faces_before[chunks].load();
+  topo.faces.resize(nf);
+  topo.face_cells.resize(nf);
   topo.boundary_faces = boundary.load();
   topo.nonmanifold_faces = nonmanifold.load();
 
-  // 4. Use sets.
-  topo.vertex_cells = cell_use_sets(mesh);
   topo.cell_orientation = orient_cells(mesh, topo);
   return topo;
 }

@@ -45,9 +45,9 @@ struct MeshTopology {
   std::array<VertexId, 3> outward_face(const TetMesh& mesh, CellId c, int k) const;
 };
 
-// Linear-time in the mesh size and parallel: faces are bucketed by their smallest vertex, then
-// each small bucket is sorted; the result does not depend on the thread count. Requires a mesh
-// that passed check_mesh.
+// Linear-time in the mesh size and parallel: faces are bucketed by their smallest vertex, each
+// bucket gathered from that vertex's use set and sorted; the result does not depend on the
+// thread count. Requires a mesh that passed check_mesh.
 MeshTopology build_topology(const TetMesh& mesh);
 
 }  // namespace zs

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "zsweep/core/big_vector.hpp"
 #include "zsweep/core/worker_pool.hpp"
 #include "zsweep/mesh/edge_index.hpp"
 
@@ -109,6 +110,9 @@ TetMesh subdivide_1to8(const TetMesh& mesh) {
   if (nc * 8 > kMaxId) throw std::length_error("subdivide_1to8: more than 2^32-1 tets");
 
   TetMesh out;
+  reserve_huge_pages(out.points, nv + ne);
+  reserve_huge_pages(out.scalars, nv + ne);
+  reserve_huge_pages(out.tets, nc * 8);
   out.points.resize(nv + ne);
   out.scalars.resize(nv + ne);
   std::copy(mesh.points.begin(), mesh.points.end(), out.points.begin());

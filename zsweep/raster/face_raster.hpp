@@ -53,12 +53,13 @@ void rasterize_far_face_spans(const FarFaceEdges& e, const PixelRect& r, Span&& 
   }
 }
 
+// Pixels: a face at most this wide tests each centre of a row; wider ones divide (see below).
+inline constexpr std::int64_t kNarrowFace = 8;
+
 // Calls span(y, x_begin, x_end) for every row of `clip` holding pixel centres the face covers
 // (a triangle's covered centres in a row are contiguous: where the three edges' bounds meet).
 // `far`: the face's exact edges, read for faces tagged kFarFace. Always inlined, with its span
 // body, into the caller's per-face function: a call per row would cost more than the row.
-inline constexpr std::int64_t kNarrowFace = 8;  // pixels: below this, testing each beats dividing
-
 template <class Span>
 [[gnu::always_inline]] inline void rasterize_face_spans(const FaceSetup& f, const PixelRect& clip, Span&& span,
                                                         const FarFaceEdges& far) {

@@ -73,7 +73,7 @@ bool set_up_face(const ViewSetup& view, FaceId f, FaceSetup& fs, FarFaceEdges& f
     std::swap(Y[1], Y[2]);
     std::swap(pb, pc);
   }
-  if (corners.far) [[unlikely]] {
+  if (corners.far()) [[unlikely]] {
     std::int64_t FX[3], FY[3];
     corners.far_coordinates(FX, FY);
     if (ar < 0) {
@@ -87,7 +87,7 @@ bool set_up_face(const ViewSetup& view, FaceId f, FaceSetup& fs, FarFaceEdges& f
   // mirrored camera (Camera::mirrored) flips that once more.
   const bool enters = view.mirrored ? ar < 0 : ar > 0;
   const std::uint32_t flags =
-      (!boundary ? 0u : (enters ? kBoundaryEnter : kBoundaryExit)) | (corners.far ? kFarFace : 0u);
+      (!boundary ? 0u : (enters ? kBoundaryEnter : kBoundaryExit)) | (corners.far() ? kFarFace : 0u);
   for (int i = 0; i < 3; ++i) {
     fs.X[i] = X[i];
     fs.Y[i] = Y[i];

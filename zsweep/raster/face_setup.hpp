@@ -16,25 +16,33 @@
 
 namespace zs {
 
-// A face's three corners on screen, in the order given: their positions, and the snapped
-// corners and off-screen codes the view set up per vertex.
-struct FaceCorners {
-  Vec3 p[3];
+// A face's snapped corners and their off-screen codes, as the view set them up per vertex:
+// all that culling and tiling read of most faces.
+struct SnappedCorners {
   std::int32_t X[3], Y[3];
   std::uint32_t all, any;  // the corners' SnappedVertex codes, and-ed and or-ed
-  bool far;  // a corner beyond the guard band: coverage needs FarFaceEdges
 
-  FaceCorners(const ViewSetup& view, const std::array<VertexId, 3>& v) : all(~0u), any(0) {
+  SnappedCorners(const ViewSetup& view, const std::array<VertexId, 3>& v) : all(~0u), any(0) {
     for (int i = 0; i < 3; ++i) {
-      p[i] = view.screen[v[i]];
       const SnappedVertex& s = view.snapped[v[i]];
       X[i] = s.X;
       Y[i] = s.Y;
       all &= s.code;
       any |= s.code;
     }
-    far = (any & SnappedVertex::kBeyondGuard) != 0;
   }
+  // A corner beyond the guard band: coverage needs FarFaceEdges, orientation the far snap.
+  bool far() const { return (any & SnappedVertex::kBeyondGuard) != 0; }
+  // All three corners beyond one side of the screen.
+  bool off_screen() const { return (all & SnappedVertex::kOffScreen) != 0; }
+};
+
+// A face's three corners on screen, in the order given: their positions and snapped corners.
+struct FaceCorners : SnappedCorners {
+  Vec3 p[3];
+
+  FaceCorners(const ViewSetup& view, const std::array<VertexId, 3>& v)
+      : SnappedCorners(view, v), p{view.screen[v[0]], view.screen[v[1]], view.screen[v[2]]} {}
   // The corners snapped without the guard band's clamp (up to ±2^40 pixels).
   void far_coordinates(std::int64_t (&FX)[3], std::int64_t (&FY)[3]) const {
     for (int i = 0; i < 3; ++i) {
@@ -44,7 +52,7 @@ struct FaceCorners {
   }
   // Sign of twice the snapped area (the exact one for far faces): > 0 clockwise on screen.
   int orientation() const {
-    if (far) [[unlikely]] {
+    if (far()) [[unlikely]] {
       std::int64_t FX[3], FY[3];
       far_coordinates(FX, FY);
       const Int128 a = Int128(FX[1] - FX[0]) * (FY[2] - FY[0]) - Int128(FY[1] - FY[0]) * (FX[2] - FX[0]);
@@ -53,8 +61,6 @@ struct FaceCorners {
     const std::int64_t a = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
     return (a > 0) - (a < 0);
   }
-  // All three corners beyond one side of the screen.
-  bool off_screen() const { return (all & SnappedVertex::kOffScreen) != 0; }
 };
 
 // Depth of the nearest of three vertices, never negative (a face's sweep key). Rounding to float
@@ -78,18 +84,12 @@ struct FaceBox {
       return;
     }
     const std::array<VertexId, 3>& v = view.topo->faces[f];
-    std::uint32_t all = ~0u, any = 0;
-    for (int i = 0; i < 3; ++i) {
-      const SnappedVertex& s = view.snapped[v[i]];
-      X[i] = s.X;
-      Y[i] = s.Y;
-      all &= s.code;
-      any |= s.code;
-    }
+    const SnappedCorners c(view, v);
+    std::copy_n(c.X, 3, X);
+    std::copy_n(c.Y, 3, Y);
     near = nearest_depth(view, v);
-    const int orientation = (any & SnappedVertex::kBeyondGuard) ? FaceCorners(view, v).orientation()
-                                                                 : sign(area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]));
-    drawn = orientation != 0 && !(all & SnappedVertex::kOffScreen);
+    const int orientation = c.far() ? FaceCorners(view, v).orientation() : sign(area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]));
+    drawn = orientation != 0 && !c.off_screen();
   }
 
  private:
