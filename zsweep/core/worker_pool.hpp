@@ -29,9 +29,9 @@ class WorkerPool {
 
   // Runs body(w) for w in [0, workers) concurrently, each on its own thread (the caller runs
   // w = 0), and returns when all have returned; the first exception thrown is rethrown here.
-  // The pool grows to workers − 1 threads if it has fewer. A job started from inside a job, or
-  // while another thread's job runs, runs its workers one after another on the calling thread:
-  // correct, never deadlocked, but not parallel.
+  // The pool grows to workers − 1 threads if it has fewer. A job started from inside a job runs
+  // its workers one after another on the calling thread (correct, never deadlocked, but not
+  // parallel); one started while another thread's job runs waits for that job to end.
   template <class Body>
   void run(int workers, Body&& body) {
     auto call = [](void* b, int w) { (*static_cast<std::remove_reference_t<Body>*>(b))(w); };

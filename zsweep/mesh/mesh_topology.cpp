@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cassert>
 
 #include "zsweep/core/big_vector.hpp"
 #include "zsweep/core/worker_pool.hpp"
@@ -193,29 +192,28 @@ MeshTopology build_topology(const TetMesh& mesh) {
   // writes. Chunks are claimed in order, so the one waited for is running or done.
   constexpr std::size_t kChunk = 1024;  // vertices: a chunk's uses stay in cache until written
   const std::size_t chunks = (nv + kChunk - 1) / kChunk;
-  auto chunk_rows = [&](std::size_t i) { return IndexRange{i * kChunk, std::min(nv, (i + 1) * kChunk)}; };
-  std::size_t most_uses = 0;  // a chunk's uses, bounded by 3 per (vertex, cell): buffers never grow
-  for (std::size_t i = 0; i < chunks; ++i) {
-    const IndexRange r = chunk_rows(i);
-    most_uses = std::max<std::size_t>(most_uses, 3 * (topo.vertex_cells.offsets[r.hi] - topo.vertex_cells.offsets[r.lo]));
-  }
-  constexpr std::uint64_t kUncounted = ~std::uint64_t(0);
-  std::vector<std::atomic<std::uint64_t>> faces_before(chunks + 1);  // [i]: faces of chunks < i
+  // faces_before[i]: the faces of chunks before i, once chunk i - 1 has counted them. A chunk
+  // that throws publishes kFailed instead, and every later chunk passes it on without writing,
+  // so no worker waits for a count that never comes; the pool rethrows the first exception.
+  constexpr std::uint64_t kUncounted = ~std::uint64_t(0), kFailed = kUncounted - 1;
+  std::vector<std::atomic<std::uint64_t>> faces_before(chunks + 1);
   faces_before[0].store(0);
   for (std::size_t i = 1; i <= chunks; ++i) faces_before[i].store(kUncounted);
+  auto publish = [&](std::size_t i, std::uint64_t value) {
+    faces_before[i].store(value, std::memory_order_release);
+    faces_before[i].notify_all();
+  };
 
   // Sized as if no face were shared (each has one use at least); pages never written are never
-  // touched, and the size drops to the count once every chunk has published.
+  // touched, and the size drops to the count once every chunk has published (the capacity stays:
+  // address space, not memory).
   topo.faces.resize(4 * nc);
   topo.face_cells.resize(4 * nc);
   topo.cell_faces.resize(nc);
   std::atomic<std::size_t> next_chunk{0}, boundary{0}, nonmanifold{0};
   const int workers = static_cast<int>(std::min<std::size_t>(chunks, std::max(1, current_concurrency())));
-  WorkerPool::shared().run(std::max(1, workers), [&](int) {
-    // Scratch allocated before any chunk is claimed: nothing after a claim can throw, so a
-    // chunk waited for always publishes.
+  WorkerPool::shared().run(workers, [&](int) {
     std::vector<FaceUse> uses;
-    uses.reserve(most_uses);
     std::vector<std::uint32_t> bucket_end(kChunk);
     std::size_t my_boundary = 0, my_nonmanifold = 0;
     auto close_face = [&](int sharing) {
@@ -223,25 +221,32 @@ MeshTopology build_topology(const TetMesh& mesh) {
       my_nonmanifold += sharing > 2;
     };
     for (std::size_t i; (i = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
-      const IndexRange r = chunk_rows(i);
-      uses.clear();
+      const IndexRange r{i * kChunk, std::min(nv, (i + 1) * kChunk)};
       std::uint64_t distinct = 0;
-      for (std::size_t v = r.lo; v != r.hi; ++v) {
-        constexpr std::size_t kAhead = 2;  // rows: a row's cells are scattered, so fetch early
-        if (v + kAhead < nv)
-          for (CellId c : topo.vertex_cells.row(v + kAhead)) __builtin_prefetch(&mesh.tets[c]);
-        const std::size_t begin = uses.size();
-        for (CellId c : topo.vertex_cells.row(v)) gather_bucket_uses(mesh.tets[c], c, static_cast<VertexId>(v), uses);
-        // cell_local breaks every tie: the order does not depend on the threads.
-        std::sort(uses.begin() + static_cast<std::ptrdiff_t>(begin), uses.end());
-        for (std::size_t k = begin; k < uses.size(); ++k) distinct += k == begin || !uses[k].same_face(uses[k - 1]);
-        bucket_end[v - r.lo] = static_cast<std::uint32_t>(uses.size());
+      try {
+        uses.clear();
+        for (std::size_t v = r.lo; v != r.hi; ++v) {
+          constexpr std::size_t kAhead = 2;  // rows: a row's cells are scattered, so fetch early
+          if (v + kAhead < nv)
+            for (CellId c : topo.vertex_cells.row(v + kAhead)) __builtin_prefetch(&mesh.tets[c]);
+          const std::size_t begin = uses.size();
+          for (CellId c : topo.vertex_cells.row(v)) gather_bucket_uses(mesh.tets[c], c, static_cast<VertexId>(v), uses);
+          // cell_local breaks every tie: the order does not depend on the threads.
+          std::sort(uses.begin() + static_cast<std::ptrdiff_t>(begin), uses.end());
+          for (std::size_t k = begin; k < uses.size(); ++k) distinct += k == begin || !uses[k].same_face(uses[k - 1]);
+          bucket_end[v - r.lo] = static_cast<std::uint32_t>(uses.size());
+        }
+      } catch (...) {
+        publish(i + 1, kFailed);
+        throw;
       }
-      std::atomic<std::uint64_t>& mine = faces_before[i];
-      mine.wait(kUncounted, std::memory_order_acquire);
-      const std::uint64_t first = mine.load(std::memory_order_acquire);
-      faces_before[i + 1].store(first + distinct, std::memory_order_release);
-      faces_before[i + 1].notify_all();
+      faces_before[i].wait(kUncounted, std::memory_order_acquire);
+      const std::uint64_t first = faces_before[i].load(std::memory_order_acquire);
+      if (first == kFailed) {
+        publish(i + 1, kFailed);
+        continue;
+      }
+      publish(i + 1, first + distinct);
 
       // A face's uses are adjacent in its bucket, so how many cells share it is known when its
       // run ends.
