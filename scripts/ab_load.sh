@@ -22,12 +22,8 @@ for b in "${bins[@]}"; do [[ -x "$b" ]] || { echo "ab_load.sh: $b: not an execut
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 
-for i in "${!bins[@]}"; do
-  rev="$("${bins[$i]}" render cube:2 --size 8 2>/dev/null |
-    python3 -c 'import json,sys; b=json.load(sys.stdin).get("context",{}).get("build",{}); print(b.get("revision","unknown")[:12] + (" (dirty)" if b.get("dirty") else ""))' 2>/dev/null ||
-    echo unknown)"
-  echo "binary $i: ${bins[$i]}, revision $rev"
-done
+source "$(dirname "${BASH_SOURCE[0]}")/binary_revision.sh"
+for i in "${!bins[@]}"; do echo "binary $i: ${bins[$i]}, revision $(binary_revision "${bins[$i]}")"; done
 echo "case: info $ds; $rounds rounds"
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 n="${#bins[@]}"

@@ -25,14 +25,10 @@ for b in "$base" "$new"; do [[ -x "$b" ]] || { echo "ab_pinned.sh: $b: not an ex
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 
-revision() {  # the revision a binary records (context.build), "unknown" where it records none
-  "$1" render cube:2 --size 8 2>/dev/null |
-    python3 -c 'import json,sys; b=json.load(sys.stdin).get("context",{}).get("build",{}); print(b.get("revision","unknown")[:12] + (" (dirty)" if b.get("dirty") else ""))' 2>/dev/null ||
-    echo unknown
-}
+source "$(dirname "${BASH_SOURCE[0]}")/binary_revision.sh"
 echo "case: render $*; core $core; $rounds rounds"
-echo "base: $base, revision $(revision "$base")"
-echo "new:  $new, revision $(revision "$new")"
+echo "base: $base, revision $(binary_revision "$base")"
+echo "new:  $new, revision $(binary_revision "$new")"
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for ((r = 0; r < rounds; ++r)); do
   if ((r % 2)); then order="new base"; else order="base new"; fi

@@ -1,0 +1,90 @@
+// The A/B scripts — scripts/ab_pinned.sh (frames, pinned to one core) and scripts/ab_load.sh
+// (mesh loads): each refuses bad arguments with its usage, and on real runs reports every run,
+// the binaries' revisions and the ratio lines.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <regex>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;
+};
+
+Run run_script(const std::string& script, const std::string& args) {
+  const std::string cmd = std::string("bash '") + ZS_SOURCE_DIR + "/scripts/" + script + "' " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace
+
+TEST_CASE("ab_pinned.sh: usage errors exit 2 with the usage, --help exits 0", "[reports][ab]") {
+  const Run bad = run_script("ab_pinned.sh", "only-one-argument");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("scripts/ab_pinned.sh BASE NEW ROUNDS -- RENDER_ARGS") != std::string::npos);
+  const std::string bin = ZS_CLI_BINARY;
+  const Run rounds = run_script("ab_pinned.sh", "'" + bin + "' '" + bin + "' zero -- cube:2 --size 8");
+  CHECK(rounds.status == 2);
+  CHECK(rounds.out.find("ROUNDS must be a positive integer") != std::string::npos);
+  const Run missing = run_script("ab_pinned.sh", "/nonexistent/zsweep '" + bin + "' 2 -- cube:2 --size 8");
+  CHECK(missing.status == 1);
+  CHECK(missing.out.find("/nonexistent/zsweep: not an executable") != std::string::npos);
+  const Run help = run_script("ab_pinned.sh", "--help");
+  CHECK(help.status == 0);
+  CHECK(help.out.find("ZS_AB_CORE") != std::string::npos);
+}
+
+TEST_CASE("ab_pinned.sh: three rounds of one binary against itself", "[reports][ab]") {
+  const std::string bin = ZS_CLI_BINARY;
+  const Run r = run_script("ab_pinned.sh", "'" + bin + "' '" + bin + "' 3 -- cube:2 --size 16 --threads 1");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  // Three runs of each, in seconds.
+  const std::regex runs_line(R"(base runs: \d+\.\d{4} \d+\.\d{4} \d+\.\d{4}\n)");
+  CHECK(std::regex_search(r.out, runs_line));
+  const std::regex new_line(R"(new runs:  \d+\.\d{4} \d+\.\d{4} \d+\.\d{4}\n)");
+  CHECK(std::regex_search(r.out, new_line));
+  CHECK(std::regex_search(r.out, std::regex(R"(new/base: median over 3 rounds \d+\.\d{3} )")));
+  // Both revisions are the build's own (a binary records its revision when it is built).
+  CHECK(std::regex_search(r.out, std::regex(R"(base: .*, revision [0-9a-f]{12})")));
+  CHECK(std::regex_search(r.out, std::regex(R"(load before: [0-9.]+ [0-9.]+ [0-9.]+)")));
+}
+
+TEST_CASE("ab_load.sh: usage errors exit 2 with the usage, --help exits 0", "[reports][ab]") {
+  const Run bad = run_script("ab_load.sh", "2 cube:2");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("scripts/ab_load.sh ROUNDS DATASET BINARY...") != std::string::npos);
+  const std::string bin = ZS_CLI_BINARY;
+  const Run rounds = run_script("ab_load.sh", "0 cube:2 '" + bin + "'");
+  CHECK(rounds.status == 2);
+  CHECK(rounds.out.find("ROUNDS must be a positive integer") != std::string::npos);
+  const Run missing = run_script("ab_load.sh", "1 cube:2 '" + bin + "' /nonexistent/zsweep");
+  CHECK(missing.status == 1);
+  CHECK(missing.out.find("/nonexistent/zsweep: not an executable") != std::string::npos);
+  CHECK(run_script("ab_load.sh", "--help").status == 0);
+}
+
+TEST_CASE("ab_load.sh: two rounds of one binary against itself", "[reports][ab]") {
+  const std::string bin = ZS_CLI_BINARY;
+  const Run r = run_script("ab_load.sh", "2 cube:3 '" + bin + "' '" + bin + "'");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  // Every run: round, binary, read_s, topology_s; the rotation puts binary 1 first in round 1.
+  CHECK(std::regex_search(r.out, std::regex(R"(\n0 0 [0-9.e-]+ [0-9.e-]+\n0 1 )")));
+  CHECK(std::regex_search(r.out, std::regex(R"(\n1 1 [0-9.e-]+ [0-9.e-]+\n1 0 )")));
+  CHECK(std::regex_search(r.out, std::regex(R"(binary 0: read_s [0-9.]+ topology_s [0-9.]+ load [0-9.]+ \(ratio to binary 0: 1\.000; medians of 2 runs\))")));
+  CHECK(std::regex_search(r.out, std::regex(R"(binary 1: read_s .*medians of 2 runs\))")));
+  CHECK(std::regex_search(r.out, std::regex(R"(binary 1: .*, revision [0-9a-f]{12})")));
+  CHECK(std::regex_search(r.out, std::regex(R"(load before: [0-9.]+ [0-9.]+ [0-9.]+)")));
+}
