@@ -13,3 +13,7 @@ if(ZS_BUILD_TESTS AND TARGET zsweep_bench)
   add_test(NAME bench_quick_image_check
            COMMAND zsweep_bench --zs-quick --benchmark_repetitions=1 --benchmark_min_time=0.01)
 endif()
+
+# What first-touch page faults cost here, for fresh and for recently freed memory (no zsweep code).
+add_executable(zsweep_first_touch first_touch/main.cpp)
+set_target_properties(zsweep_first_touch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

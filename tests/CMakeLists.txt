@@ -79,3 +79,9 @@ foreach(tool zsweep_cachesim zsweep_tlbgrind)
     add_dependencies(zsweep_tests ${tool})
   endif()
 endforeach()
+
+# scripts/first_touch.sh runs the first-touch probe (built with the benchmarks).
+if(TARGET zsweep_first_touch)
+  target_compile_definitions(zsweep_tests PRIVATE ZS_FIRST_TOUCH_EXE="$<TARGET_FILE:zsweep_first_touch>")
+  add_dependencies(zsweep_tests zsweep_first_touch)
+endif()

@@ -1,6 +1,6 @@
-// The A/B scripts — scripts/ab_pinned.sh (frames, pinned to one core) and scripts/ab_load.sh
-// (mesh loads): each refuses bad arguments with its usage, and on real runs reports every run,
-// the binaries' revisions and the ratio lines.
+// The measuring scripts — scripts/ab_pinned.sh (frames, pinned to one core), scripts/ab_load.sh
+// (mesh loads) and scripts/first_touch.sh (page faults): each refuses bad arguments with its
+// usage, and on real runs reports every run, the revisions and the summary lines.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -88,3 +88,28 @@ TEST_CASE("ab_load.sh: two rounds of one binary against itself", "[reports][ab]"
   CHECK(std::regex_search(r.out, std::regex(R"(binary 1: .*, revision [0-9a-f]{12})")));
   CHECK(std::regex_search(r.out, std::regex(R"(load before: [0-9.]+ [0-9.]+ [0-9.]+)")));
 }
+
+#ifdef ZS_FIRST_TOUCH_EXE
+TEST_CASE("first_touch.sh: records the revision, the load and both page sizes' five touches", "[reports][ab]") {
+  const Run help = run_script("first_touch.sh", "--help");
+  CHECK(help.status == 0);
+  CHECK(help.out.find("scripts/first_touch.sh [BINARY]") != std::string::npos);
+  const Run missing = run_script("first_touch.sh", "/nonexistent/probe");
+  CHECK(missing.status == 1);
+  CHECK(missing.out.find("/nonexistent/probe: not an executable") != std::string::npos);
+  const Run bad = run_script("first_touch.sh", std::string("'") + ZS_FIRST_TOUCH_EXE + "' -- --mib 0");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--mib needs a positive integer, got '0'") != std::string::npos);
+
+  const Run r = run_script("first_touch.sh", std::string("'") + ZS_FIRST_TOUCH_EXE + "' -- --mib 4 --rest 0");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(std::regex_search(r.out, std::regex(R"(revision: ([0-9a-f]{12}|unknown).*cores online)")));
+  CHECK(std::regex_search(r.out, std::regex(R"(free page reporting: )")));
+  CHECK(std::regex_search(r.out, std::regex(R"(load before: \S+ \S+ \S+\n)")));
+  CHECK(std::regex_search(r.out, std::regex(R"(load after: \S+ \S+ \S+\n)")));
+  const std::string five = R"((\s+\d+\.\d){5}\n)";
+  CHECK(std::regex_search(r.out, std::regex("4KiB" + five)));
+  CHECK(std::regex_search(r.out, std::regex("2MiB" + five)));
+}
+#endif

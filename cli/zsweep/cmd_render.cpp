@@ -42,16 +42,19 @@ std::size_t process_thread_count() {
   return ec ? 0 : n;
 }
 
-// Peak memory by component: what each structure holds (capacities) beside the process's peak
-// resident set; "other" is the rest (allocator slack, libraries, the loader's freed buffers).
+// Peak memory by component: what each structure holds (its capacity, or the part it touches)
+// beside the process's peak resident set; "other" is the rest (allocator slack, libraries, the
+// loader's freed buffers).
 nlohmann::json memory_json(const TetMesh& mesh, const MeshTopology& topo, const FaceOctree* octree,
                            const RendererMemory& renderer, const Frame& frame) {
   nlohmann::json c = {
       {"mesh_points", mesh.points.capacity() * sizeof(mesh.points[0])},
       {"mesh_scalars", mesh.scalars.capacity() * sizeof(mesh.scalars[0])},
       {"mesh_tets", mesh.tets.capacity() * sizeof(mesh.tets[0])},
-      {"topology_faces", topo.faces.capacity() * sizeof(topo.faces[0])},
-      {"topology_face_cells", topo.face_cells.capacity() * sizeof(topo.face_cells[0])},
+      // Sizes, not capacities: the topology reserves room for 4·cells faces and touches only
+      // the pages of the faces it finds.
+      {"topology_faces", topo.faces.size() * sizeof(topo.faces[0])},
+      {"topology_face_cells", topo.face_cells.size() * sizeof(topo.face_cells[0])},
       {"topology_cell_faces", topo.cell_faces.capacity() * sizeof(topo.cell_faces[0])},
       {"topology_vertex_cells", topo.vertex_cells.bytes()},
       {"topology_cell_orientation", topo.cell_orientation.capacity()},
