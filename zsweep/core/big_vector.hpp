@@ -58,15 +58,16 @@ template <class T>
 using BigVector = std::vector<T, BigBufferAllocator<T>>;
 
 // The same hint for a std::vector whose type is fixed elsewhere (a mesh's arrays): reserve
-// `n` elements, then ask for huge pages on the 2 MiB-aligned part of the block before anything
-// touches it, so the resize that follows faults it in 2 MiB at a time.
+// `n` elements and ask for huge pages on the 2 MiB-aligned part of the block before anything
+// touches it, then resize to `n` copies of `value`, which faults it in 2 MiB at a time.
 template <class T, class A>
-void reserve_huge_pages(std::vector<T, A>& v, std::size_t n) {
+void resize_on_huge_pages(std::vector<T, A>& v, std::size_t n, const T& value = T()) {
   v.reserve(n);
   constexpr std::uintptr_t kHuge = BigBufferAllocator<T>::kHugePage;
   const auto lo = (reinterpret_cast<std::uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
   const auto hi = (reinterpret_cast<std::uintptr_t>(v.data() + v.capacity())) & ~(kHuge - 1);
   if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  v.resize(n, value);
 }
 
 }  // namespace zs

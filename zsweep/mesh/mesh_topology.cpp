@@ -68,8 +68,7 @@ bool same_cyclic_order(const std::array<VertexId, 3>& x, const std::array<Vertex
 std::vector<std::int8_t> orient_cells(const TetMesh& mesh, const MeshTopology& topo) {
   const std::size_t nc = mesh.cell_count();
   std::vector<std::int8_t> sign;
-  reserve_huge_pages(sign, nc);
-  sign.resize(nc, 0);
+  resize_on_huge_pages(sign, nc);
   parallel_for(0, nc, 8192, [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
       const Tet& t = mesh.tets[c];
@@ -85,8 +84,7 @@ std::vector<std::int8_t> orient_cells(const TetMesh& mesh, const MeshTopology& t
   // neighbour with a sign by the time it is reached.
   std::vector<CellId> queue;
   std::vector<std::uint8_t> queued;
-  reserve_huge_pages(queued, nc);
-  queued.resize(nc, 0);
+  resize_on_huge_pages(queued, nc);
   auto enqueue_flat_neighbours = [&](CellId c) {
     for (FaceId f : topo.cell_faces[c]) {
       const CellId o = other_cell(c, f);
@@ -126,8 +124,7 @@ std::vector<std::int8_t> orient_cells(const TetMesh& mesh, const MeshTopology& t
 
 std::vector<std::uint64_t> exclusive_prefix(const std::vector<std::uint64_t>& counts) {
   std::vector<std::uint64_t> off;
-  reserve_huge_pages(off, counts.size() + 1);
-  off.resize(counts.size() + 1, 0);
+  resize_on_huge_pages(off, counts.size() + 1);
   for (std::size_t i = 0; i < counts.size(); ++i) off[i + 1] = off[i] + counts[i];
   return off;
 }
@@ -142,8 +139,7 @@ UseSets cell_use_sets(const TetMesh& mesh) {
   const std::size_t nv = mesh.vertex_count(), nc = mesh.cell_count();
   UseSets csr;
   std::vector<std::uint64_t> count;
-  reserve_huge_pages(count, nv);
-  count.resize(nv, 0);
+  resize_on_huge_pages(count, nv);
   parallel_for(0, nc, 16384, [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c)
       for (VertexId v : mesh.tets[c]) bump(count[v]);

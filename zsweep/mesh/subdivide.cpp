@@ -110,11 +110,8 @@ TetMesh subdivide_1to8(const TetMesh& mesh) {
   if (nc * 8 > kMaxId) throw std::length_error("subdivide_1to8: more than 2^32-1 tets");
 
   TetMesh out;
-  reserve_huge_pages(out.points, nv + ne);
-  reserve_huge_pages(out.scalars, nv + ne);
-  reserve_huge_pages(out.tets, nc * 8);
-  out.points.resize(nv + ne);
-  out.scalars.resize(nv + ne);
+  resize_on_huge_pages(out.points, nv + ne);
+  resize_on_huge_pages(out.scalars, nv + ne);
   std::copy(mesh.points.begin(), mesh.points.end(), out.points.begin());
   std::copy(mesh.scalars.begin(), mesh.scalars.end(), out.scalars.begin());
   parallel_for(0, nv, 4096, [&](const auto& r) {
@@ -128,7 +125,7 @@ TetMesh subdivide_1to8(const TetMesh& mesh) {
     }
   });
 
-  out.tets.resize(nc * 8);
+  resize_on_huge_pages(out.tets, nc * 8);
   parallel_for(0, nc, 2048, [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
       const Tet& t = mesh.tets[c];

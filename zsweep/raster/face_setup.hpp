@@ -35,6 +35,11 @@ struct SnappedCorners {
   bool far() const { return (any & SnappedVertex::kBeyondGuard) != 0; }
   // All three corners beyond one side of the screen.
   bool off_screen() const { return (all & SnappedVertex::kOffScreen) != 0; }
+  // Sign of twice the snapped area, > 0 clockwise on screen; a far face's needs FaceCorners.
+  int snapped_orientation() const {
+    const std::int64_t a = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
+    return (a > 0) - (a < 0);
+  }
 };
 
 // A face's three corners on screen, in the order given: their positions and snapped corners.
@@ -58,8 +63,7 @@ struct FaceCorners : SnappedCorners {
       const Int128 a = Int128(FX[1] - FX[0]) * (FY[2] - FY[0]) - Int128(FY[1] - FY[0]) * (FX[2] - FX[0]);
       return (a > 0) - (a < 0);
     }
-    const std::int64_t a = area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
-    return (a > 0) - (a < 0);
+    return snapped_orientation();
   }
 };
 
@@ -88,12 +92,9 @@ struct FaceBox {
     std::copy_n(c.X, 3, X);
     std::copy_n(c.Y, 3, Y);
     near = nearest_depth(view, v);
-    const int orientation = c.far() ? FaceCorners(view, v).orientation() : sign(area2(X[0], Y[0], X[1], Y[1], X[2], Y[2]));
+    const int orientation = c.far() ? FaceCorners(view, v).orientation() : c.snapped_orientation();
     drawn = orientation != 0 && !c.off_screen();
   }
-
- private:
-  static int sign(std::int64_t a) { return (a > 0) - (a < 0); }
 };
 
 // Depth of face f's nearest vertex (its sweep key).
