@@ -17,6 +17,13 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
     that take tiles as they free up finish the sweep in 1 / (1/s_a + 1/s_b) of the time, s_a and s_b
     the pinned 1-thread sweeps, so the bound is s_1 · (1/s_a + 1/s_b) with s_1 the unpinned one
     (2 when both cores are as fast as the one the 1-thread run got);
+  - the cores' speeds while both are busy: two 1-thread runs at once, one pinned to each core, and
+    the sweep speedup those speeds allow (the same bound from their sweeps); and the sweep's CPU
+    time summed over workers at p = 2 against what the two lone pinned runs would spend on it,
+    2 / (1/c_a + 1/c_b) from their sweep CPU c_a, c_b. Where the concurrent runs are as fast as the
+    lone ones, yet the 2-thread sweep spends more CPU on the same tiles, the cost is in sharing one
+    frame between two threads (each worker's tiles lie farther apart, caches are not shared), not
+    in the cores, the host or idle workers;
   - the load imbalance of the sweep (Ma), page faults per frame, and the per-thread task clock,
     context switches and migrations of the last frame from perf software events;
   - the worker pool's threads started (pool_threads_started): a 2-thread run starts its one pool
@@ -38,14 +45,33 @@ import sys
 import tempfile
 
 
-def run_case(binary, dataset, size, threads, views, stats_path, core=None):
+def case_command(binary, dataset, size, threads, views, stats_path, core=None):
     pin = [] if core is None else ["taskset", "-c", str(core)]
-    cmd = pin + [binary, "render", dataset, "--size", str(size), "--threads", str(threads), "--turntable", str(views),
-           "--tiling", f"{max(1, round(size / 32))}x{max(1, round(size / 32))}", "--stats", stats_path,
-           "--counters", "--counter-backend", "perf-sw", "--events", "task-clock,context-switches,cpu-migrations"]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return pin + [binary, "render", dataset, "--size", str(size), "--threads", str(threads), "--turntable", str(views),
+                  "--tiling", f"{max(1, round(size / 32))}x{max(1, round(size / 32))}", "--stats", stats_path,
+                  "--counters", "--counter-backend", "perf-sw", "--events", "task-clock,context-switches,cpu-migrations"]
+
+
+def read_record(stats_path):
     with open(stats_path) as f:
         return json.load(f)
+
+
+def run_case(binary, dataset, size, threads, views, stats_path, core=None):
+    subprocess.run(case_command(binary, dataset, size, threads, views, stats_path, core), check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return read_record(stats_path)
+
+
+def run_together(binary, dataset, size, views, stats_paths, cores):
+    """1-thread runs started at once, one pinned to each core; their records in core order."""
+    procs = [subprocess.Popen(case_command(binary, dataset, size, 1, views, path, core),
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+             for path, core in zip(stats_paths, cores)]
+    for proc in procs:
+        if proc.wait() != 0:
+            sys.exit(f"two_thread_question.py: a concurrent 1-thread run of {dataset} failed (exit {proc.returncode})")
+    return [read_record(path) for path in stats_paths]
 
 
 def summarise(record):
@@ -65,6 +91,7 @@ def summarise(record):
         "page_faults_per_frame": statistics.fmean(fr["page_faults"] for fr in later),
         "first_frame_page_faults": frames[0]["page_faults"],
         "sweep_cpu_over_wall_by_worker": {w: (c / sweep if sweep > 0 else None) for w, c in sorted(workers.items())},
+        "sweep_cpu_s": sum(workers.values()),
         "pool_threads_started": r["runtime"]["pool_threads_started"],
         "counters": record.get("counters"),
         # Provenance: the binary's revision and whether its tree was clean, and the other
@@ -103,18 +130,28 @@ def main():
                 for core in cores:
                     s = summarise(run_case(a.binary, ds, size, 1, a.views, os.path.join(tmp, "stats.json"), core))
                     runs.setdefault((ds, size, f"1@{core}"), []).append(s)
+                paths = [os.path.join(tmp, f"together-{c}.json") for c in cores]
+                for core, record in zip(cores, run_together(a.binary, ds, size, a.views, paths, cores)):
+                    runs.setdefault((ds, size, f"1@{core}+"), []).append(summarise(record))
     print("| case | p | frame s | set-up s | cull s | sweep s | outside-sweep share | bound, sweep halved | speedup | "
           "sweep speedup | sweep CPU/wall per worker | faults/frame | 1-thread sweep s, pinned to core "
-          + " / ".join(str(c) for c in cores) + " | sweep speedup the cores allow |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          + " / ".join(str(c) for c in cores) + " | sweep speedup the cores allow | the same, both run at once | "
+          "sweep speedup they allow together | sweep CPU at p = 2 over the lone cores' |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for ds, size in cases:
         med = lambda p, k: statistics.median(s[k] for s in runs[(ds, size, p)])
         one, sweep_one = med(1, "frame_s"), med(1, "sweep_s")
         pinned = [med(f"1@{c}", "sweep_s") for c in cores]
         # Per round, as the cores' speeds drift between rounds; then the median.
-        allowed = statistics.median(
-            core_bound(r1["sweep_s"], ra["sweep_s"], rb["sweep_s"])
-            for r1, ra, rb in zip(runs[(ds, size, 1)], runs[(ds, size, f"1@{cores[0]}")], runs[(ds, size, f"1@{cores[1]}")]))
+        def allowed_by(suffix):
+            return statistics.median(
+                core_bound(r1["sweep_s"], ra["sweep_s"], rb["sweep_s"])
+                for r1, ra, rb in zip(runs[(ds, size, 1)], runs[(ds, size, f"1@{cores[0]}{suffix}")],
+                                      runs[(ds, size, f"1@{cores[1]}{suffix}")]))
+        allowed, allowed_together = allowed_by(""), allowed_by("+")
+        together = [med(f"1@{c}+", "sweep_s") for c in cores]
+        lone_cpu = [med(f"1@{c}", "sweep_cpu_s") for c in cores]
+        cpu_growth = med(2, "sweep_cpu_s") / (2 / (1 / lone_cpu[0] + 1 / lone_cpu[1]))
         for p in (1, 2):
             last = runs[(ds, size, p)][-1]
             ratio = ", ".join(f"{v:.2f}" for v in last["sweep_cpu_over_wall_by_worker"].values() if v is not None)
@@ -124,7 +161,9 @@ def main():
                   f"{med(p, 'sweep_s'):.4f} | {outside / med(p, 'frame_s'):.3f} | {bound:.2f} | "
                   f"{one / med(p, 'frame_s'):.2f} | {sweep_one / med(p, 'sweep_s'):.2f} | {ratio} | "
                   f"{med(p, 'page_faults_per_frame'):.0f} | "
-                  + (" / ".join(f"{t:.4f}" for t in pinned) + f" | {allowed:.2f} |" if p == 2 else "| |"))
+                  + (" / ".join(f"{t:.4f}" for t in pinned) + f" | {allowed:.2f} | "
+                     + " / ".join(f"{t:.4f}" for t in together) + f" | {allowed_together:.2f} | {cpu_growth:.3f} |"
+                     if p == 2 else "| | | | |"))
     every = [s for v in runs.values() for s in v]
     revisions = sorted({s["revision"][:12] + (" (dirty)" if s["dirty"] else "") for s in every})
     others = [s["others_cores"] for s in every if s["others_cores"] is not None]
