@@ -21,9 +21,9 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
     the sweep speedup those speeds allow (the same bound from their sweeps); and the sweep's CPU
     time summed over workers at p = 2 against what the two lone pinned runs would spend on it,
     2 / (1/c_a + 1/c_b) from their sweep CPU c_a, c_b. Where the concurrent runs are as fast as the
-    lone ones, yet the 2-thread sweep spends more CPU on the same tiles, the cost is in sharing one
-    frame between two threads (each worker's tiles lie farther apart, caches are not shared), not
-    in the cores, the host or idle workers;
+    lone ones, yet the 2-thread sweep spends more CPU on the same tiles, the cost lies in sharing
+    one frame between two threads (each worker's tiles farther apart, say), not in the cores, the
+    host or idle workers;
   - the load imbalance of the sweep (Ma), page faults per frame, and the per-thread task clock,
     context switches and migrations of the last frame from perf software events;
   - the worker pool's threads started (pool_threads_started): a 2-thread run starts its one pool
@@ -151,7 +151,7 @@ def main():
         allowed, allowed_together = allowed_by(""), allowed_by("+")
         together = [med(f"1@{c}+", "sweep_s") for c in cores]
         lone_cpu = [med(f"1@{c}", "sweep_cpu_s") for c in cores]
-        cpu_growth = med(2, "sweep_cpu_s") / (2 / (1 / lone_cpu[0] + 1 / lone_cpu[1]))
+        cpu_growth = med(2, "sweep_cpu_s") * core_bound(1, *lone_cpu) / 2  # over 2 / (1/c_a + 1/c_b)
         for p in (1, 2):
             last = runs[(ds, size, p)][-1]
             ratio = ", ".join(f"{v:.2f}" for v in last["sweep_cpu_over_wall_by_worker"].values() if v is not None)

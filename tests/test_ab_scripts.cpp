@@ -27,6 +27,9 @@ Run run_script(const std::string& script, const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+// Whether some part of the output matches the regular expression.
+bool matches(const std::string& out, const std::string& pattern) { return std::regex_search(out, std::regex(pattern)); }
+
 }  // namespace
 
 TEST_CASE("ab_pinned.sh: usage errors exit 2 with the usage, --help exits 0", "[reports][ab]") {
@@ -51,14 +54,12 @@ TEST_CASE("ab_pinned.sh: three rounds of one binary against itself", "[reports][
   INFO(r.out);
   REQUIRE(r.status == 0);
   // Three runs of each, in seconds.
-  const std::regex runs_line(R"(base runs: \d+\.\d{4} \d+\.\d{4} \d+\.\d{4}\n)");
-  CHECK(std::regex_search(r.out, runs_line));
-  const std::regex new_line(R"(new runs:  \d+\.\d{4} \d+\.\d{4} \d+\.\d{4}\n)");
-  CHECK(std::regex_search(r.out, new_line));
-  CHECK(std::regex_search(r.out, std::regex(R"(new/base: median over 3 rounds \d+\.\d{3} )")));
+  CHECK(matches(r.out, R"(base runs: \d+\.\d{4} \d+\.\d{4} \d+\.\d{4}\n)"));
+  CHECK(matches(r.out, R"(new runs:  \d+\.\d{4} \d+\.\d{4} \d+\.\d{4}\n)"));
+  CHECK(matches(r.out, R"(new/base: median over 3 rounds \d+\.\d{3} )"));
   // Both revisions are the build's own (a binary records its revision when it is built).
-  CHECK(std::regex_search(r.out, std::regex(R"(base: .*, revision [0-9a-f]{12})")));
-  CHECK(std::regex_search(r.out, std::regex(R"(load before: [0-9.]+ [0-9.]+ [0-9.]+)")));
+  CHECK(matches(r.out, R"(base: .*, revision [0-9a-f]{12})"));
+  CHECK(matches(r.out, R"(load before: [0-9.]+ [0-9.]+ [0-9.]+)"));
 }
 
 TEST_CASE("ab_load.sh: usage errors exit 2 with the usage, --help exits 0", "[reports][ab]") {
@@ -81,12 +82,12 @@ TEST_CASE("ab_load.sh: two rounds of one binary against itself", "[reports][ab]"
   INFO(r.out);
   REQUIRE(r.status == 0);
   // Every run: round, binary, read_s, topology_s; the rotation puts binary 1 first in round 1.
-  CHECK(std::regex_search(r.out, std::regex(R"(\n0 0 [0-9.e-]+ [0-9.e-]+\n0 1 )")));
-  CHECK(std::regex_search(r.out, std::regex(R"(\n1 1 [0-9.e-]+ [0-9.e-]+\n1 0 )")));
-  CHECK(std::regex_search(r.out, std::regex(R"(binary 0: read_s [0-9.]+ topology_s [0-9.]+ load [0-9.]+ \(ratio to binary 0: 1\.000; medians of 2 runs\))")));
-  CHECK(std::regex_search(r.out, std::regex(R"(binary 1: read_s .*medians of 2 runs\))")));
-  CHECK(std::regex_search(r.out, std::regex(R"(binary 1: .*, revision [0-9a-f]{12})")));
-  CHECK(std::regex_search(r.out, std::regex(R"(load before: [0-9.]+ [0-9.]+ [0-9.]+)")));
+  CHECK(matches(r.out, R"(\n0 0 [0-9.e-]+ [0-9.e-]+\n0 1 )"));
+  CHECK(matches(r.out, R"(\n1 1 [0-9.e-]+ [0-9.e-]+\n1 0 )"));
+  CHECK(matches(r.out, R"(binary 0: read_s [0-9.]+ topology_s [0-9.]+ load [0-9.]+ \(ratio to binary 0: 1\.000; medians of 2 runs\))"));
+  CHECK(matches(r.out, R"(binary 1: read_s .*medians of 2 runs\))"));
+  CHECK(matches(r.out, R"(binary 1: .*, revision [0-9a-f]{12})"));
+  CHECK(matches(r.out, R"(load before: [0-9.]+ [0-9.]+ [0-9.]+)"));
 }
 
 #ifdef ZS_FIRST_TOUCH_EXE
@@ -104,12 +105,12 @@ TEST_CASE("first_touch.sh: records the revision, the load and both page sizes' f
   const Run r = run_script("first_touch.sh", std::string("'") + ZS_FIRST_TOUCH_EXE + "' -- --mib 4 --rest 0");
   INFO(r.out);
   REQUIRE(r.status == 0);
-  CHECK(std::regex_search(r.out, std::regex(R"(revision: ([0-9a-f]{12}|unknown).*cores online)")));
-  CHECK(std::regex_search(r.out, std::regex(R"(free page reporting: )")));
-  CHECK(std::regex_search(r.out, std::regex(R"(load before: \S+ \S+ \S+\n)")));
-  CHECK(std::regex_search(r.out, std::regex(R"(load after: \S+ \S+ \S+\n)")));
+  CHECK(matches(r.out, R"(revision: ([0-9a-f]{12}|unknown).*cores online)"));
+  CHECK(matches(r.out, R"(free page reporting: )"));
+  CHECK(matches(r.out, R"(load before: \S+ \S+ \S+\n)"));
+  CHECK(matches(r.out, R"(load after: \S+ \S+ \S+\n)"));
   const std::string five = R"((\s+\d+\.\d){5}\n)";
-  CHECK(std::regex_search(r.out, std::regex("4KiB" + five)));
-  CHECK(std::regex_search(r.out, std::regex("2MiB" + five)));
+  CHECK(matches(r.out, "4KiB" + five));
+  CHECK(matches(r.out, "2MiB" + five));
 }
 #endif

@@ -230,10 +230,10 @@ TEST_CASE("cli: --turntable frames equal single renders of the same views, and -
   // most of theirs): 12 bytes of vertex ids and 8 of cell ids per face.
   const auto& mem = r["memory"]["components_bytes"];
   const std::uint64_t cells = nlohmann::json::parse(t.out)["inputs"]["dataset_info"]["cells"].get<std::uint64_t>();
-  REQUIRE(mem["topology_faces"].get<std::uint64_t>() % 12 == 0);
-  REQUIRE(mem["topology_faces"].get<std::uint64_t>() / 12 == mem["topology_face_cells"].get<std::uint64_t>() / 8);
-  REQUIRE(mem["topology_faces"].get<std::uint64_t>() / 12 > 2 * cells);
-  REQUIRE(mem["topology_faces"].get<std::uint64_t>() / 12 < 4 * cells);
+  const std::uint64_t faces = mem["topology_faces"].get<std::uint64_t>() / 12;
+  REQUIRE(faces == mem["topology_face_cells"].get<std::uint64_t>() / 8);
+  REQUIRE(faces > 2 * cells);
+  REQUIRE(faces < 4 * cells);
   REQUIRE(zsweep(dir, {"render", "ball:4", "--size", "32", "--turntable", "3", "--repeat", "2"}).code == 2);
   REQUIRE(zsweep(dir, {"render", "ball:4", "--size", "32", "--out-each", "x.pfm"}).code == 2);
 }

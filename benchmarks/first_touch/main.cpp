@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     if ((a == "--mib" || a == "--rest") && i + 1 < argc) {
       char* end = nullptr;
       const unsigned long v = std::strtoul(argv[++i], &end, 10);
-      if (*end != '\0' || (a == "--mib" && v == 0)) {
+      if (end == argv[i] || *end != '\0' || (a == "--mib" && v == 0)) {
         std::fprintf(stderr, "zsweep_first_touch: %s needs a %s integer, got '%s'\n", a.c_str(),
                      a == "--mib" ? "positive" : "non-negative", argv[i]);
         return 2;
@@ -69,16 +69,11 @@ int main(int argc, char** argv) {
   std::printf("pages first-touch ms/GiB (%zu MiB a block): new, just freed, just freed, rested %us, rested %us\n",
               mib, rest, rest);
   for (const bool huge : {false, true}) {
-    double t[5];
-    t[0] = touch_once(bytes, huge);
-    t[1] = touch_once(bytes, huge);
-    t[2] = touch_once(bytes, huge);
-    sleep(rest);
-    t[3] = touch_once(bytes, huge);
-    sleep(rest);
-    t[4] = touch_once(bytes, huge);
     std::printf("%-5s", huge ? "2MiB" : "4KiB");
-    for (double s : t) std::printf(" %8.1f", s * per_gib);
+    for (int k = 0; k < 5; ++k) {
+      if (k >= 3) sleep(rest);  // the last two after resting
+      std::printf(" %8.1f", touch_once(bytes, huge) * per_gib);
+    }
     std::printf("\n");
   }
 }
