@@ -24,6 +24,12 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
     lone ones, yet the 2-thread sweep spends more CPU on the same tiles, the cost lies in sharing
     one frame between two threads (each worker's tiles farther apart, say), not in the cores, the
     host or idle workers;
+  - round by round, as the cores' speeds drift between rounds and the unpinned 1-thread run's speed
+    is that of whichever core it lands on: the 2-thread sweep against the time two workers at that
+    round's lone pinned speeds need, 1 / (1/s_a + 1/s_b), and each 2-thread worker's speed on the
+    tiles it swept against each lone core's on the same tiles (the last frame's thread CPU per
+    tile, matched by rectangle): a worker near 1 against one core and the ratio of the cores'
+    speeds against the other ran on that core as fast as it runs alone;
   - the load imbalance of the sweep (Ma), page faults per frame, and the per-thread task clock,
     context switches and migrations of the last frame from perf software events;
   - the worker pool's threads started (pool_threads_started): a 2-thread run starts its one pool
@@ -84,6 +90,9 @@ def summarise(record):
     for t in tiles:
         workers.setdefault(t["worker"], 0.0)
         workers[t["worker"]] += t["cpu_s"]
+    # The last frame's tiles (the same view in every run of a case): which worker swept each,
+    # and its thread CPU, so a 2-thread run's workers can be timed against the lone cores' runs.
+    tile_cpu = [[list(t["rect"]), t["worker"], t["cpu_s"]] for t in tiles]
     sweep = r["totals"]["sweep_s"]  # the last frame's, as the tiles are
     return {
         "frame_s": mean("total_s"), "setup_s": mean("setup_s"), "view_setup_s": mean("view_setup_s"),
@@ -92,6 +101,7 @@ def summarise(record):
         "first_frame_page_faults": frames[0]["page_faults"],
         "sweep_cpu_over_wall_by_worker": {w: (c / sweep if sweep > 0 else None) for w, c in sorted(workers.items())},
         "sweep_cpu_s": sum(workers.values()),
+        "tile_cpu": tile_cpu,
         "pool_threads_started": r["runtime"]["pool_threads_started"],
         "counters": record.get("counters"),
         # Provenance: the binary's revision and whether its tree was clean, and the other
@@ -105,6 +115,18 @@ def summarise(record):
 def core_bound(sweep_one, sweep_a, sweep_b):
     """The sweep speedup two cores allow that sweep a 1-thread frame in sweep_a and sweep_b."""
     return sweep_one * (1 / sweep_a + 1 / sweep_b)
+
+
+def worker_speeds(two, lone):
+    """Each worker of a 2-thread run against a lone 1-thread run of the same view: the lone run's
+    thread CPU on the worker's tiles over the worker's own (1: the worker swept as fast as the
+    lone core did; the tiles matched by their rectangles)."""
+    lone_cpu = {tuple(rect): cpu for rect, _, cpu in lone["tile_cpu"]}
+    spent, would = {}, {}
+    for rect, worker, cpu in two["tile_cpu"]:
+        spent[worker] = spent.get(worker, 0.0) + cpu
+        would[worker] = would.get(worker, 0.0) + lone_cpu[tuple(rect)]
+    return {w: would[w] / spent[w] for w in sorted(spent) if spent[w] > 0}
 
 
 def main():
@@ -164,6 +186,29 @@ def main():
                   + (" / ".join(f"{t:.4f}" for t in pinned) + f" | {allowed:.2f} | "
                      + " / ".join(f"{t:.4f}" for t in together) + f" | {allowed_together:.2f} | {cpu_growth:.3f} |"
                      if p == 2 else "| | | | |"))
+    # Round by round: the cores' speeds drift between rounds (and which core the unpinned 1-thread
+    # run lands on decides its speed), so the 2-thread sweep is set against the lone cores of its
+    # own round: the time two workers at those speeds need, and each worker's speed on its tiles.
+    print()
+    print("Per round: the 2-thread sweep against the two cores' own speeds in the same round. \"pair time\": "
+          "1 / (1/s_a + 1/s_b), what two workers at the lone cores' speeds need; \"worker speeds\": each "
+          "2-thread worker's tiles, the lone run's thread CPU on them over the worker's, against core "
+          + " and core ".join(str(c) for c in cores) + ".")
+    print()
+    print("| case | round | 1-thread sweep s (unpinned) | pinned to core " + " / ".join(str(c) for c in cores)
+          + " | 2-thread sweep s | speedup | the cores allow | 2-thread sweep over pair time | worker speeds |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for ds, size in cases:
+        rows = zip(runs[(ds, size, 1)], runs[(ds, size, f"1@{cores[0]}")], runs[(ds, size, f"1@{cores[1]}")],
+                   runs[(ds, size, 2)])
+        for rnd, (r1, ra, rb, r2) in enumerate(rows, 1):
+            pair = 1 / (1 / ra["sweep_s"] + 1 / rb["sweep_s"])
+            speeds = [worker_speeds(r2, lone) for lone in (ra, rb)]
+            shown = "; ".join(f"w{w}: " + " / ".join(f"{sp[w]:.2f}" for sp in speeds) for w in speeds[0])
+            print(f"| {ds} {size} | {rnd} | {r1['sweep_s']:.4f} | {ra['sweep_s']:.4f} / {rb['sweep_s']:.4f} | "
+                  f"{r2['sweep_s']:.4f} | {r1['sweep_s'] / r2['sweep_s']:.2f} | "
+                  f"{core_bound(r1['sweep_s'], ra['sweep_s'], rb['sweep_s']):.2f} | {r2['sweep_s'] / pair:.3f} | "
+                  f"{shown} |")
     every = [s for v in runs.values() for s in v]
     revisions = sorted({s["revision"][:12] + (" (dirty)" if s["dirty"] else "") for s in every})
     others = [s["others_cores"] for s in every if s["others_cores"] is not None]
