@@ -26,10 +26,11 @@ For each case (dataset, size) and thread count 1 and 2, interleaved over ROUNDS 
     host or idle workers;
   - round by round, as the cores' speeds drift between rounds and the unpinned 1-thread run's speed
     is that of whichever core it lands on: the 2-thread sweep against the time two workers at that
-    round's lone pinned speeds need, 1 / (1/s_a + 1/s_b), and each 2-thread worker's speed on the
-    tiles it swept against each lone core's on the same tiles (the last frame's thread CPU per
-    tile, matched by rectangle): a worker near 1 against one core and the ratio of the cores'
-    speeds against the other ran on that core as fast as it runs alone;
+    round's lone pinned speeds need, 1 / (1/s_a + 1/s_b), and the share of the last frame's work
+    the busier 2-thread worker took (tiles weighed by their thread CPU in the lone runs, matched by
+    rectangle) against the share the lone cores' speeds predict for the faster one: the two
+    workers sweep one frame at once, so their shares compare their speeds without the drift
+    between runs;
   - the load imbalance of the sweep (Ma), page faults per frame, and the per-thread task clock,
     context switches and migrations of the last frame from perf software events;
   - the worker pool's threads started (pool_threads_started): a 2-thread run starts its one pool
@@ -117,16 +118,20 @@ def core_bound(sweep_one, sweep_a, sweep_b):
     return sweep_one * (1 / sweep_a + 1 / sweep_b)
 
 
-def worker_speeds(two, lone):
-    """Each worker of a 2-thread run against a lone 1-thread run of the same view: the lone run's
-    thread CPU on the worker's tiles over the worker's own (1: the worker swept as fast as the
-    lone core did; the tiles matched by their rectangles)."""
-    lone_cpu = {tuple(rect): cpu for rect, _, cpu in lone["tile_cpu"]}
-    spent, would = {}, {}
-    for rect, worker, cpu in two["tile_cpu"]:
-        spent[worker] = spent.get(worker, 0.0) + cpu
-        would[worker] = would.get(worker, 0.0) + lone_cpu[tuple(rect)]
-    return {w: would[w] / spent[w] for w in sorted(spent) if spent[w] > 0}
+def work_shares(two, lone_a, lone_b):
+    """The share of the last frame's work each worker of a 2-thread run took, sorted largest first:
+    each tile weighed by its cost in the two lone 1-thread runs of the same view (thread CPU, each
+    run's normalised to 1, averaged; tiles matched by their rectangles). Both workers sweep the same
+    frame at once, so this compares their speeds free of the drift between runs."""
+    weight = {}
+    for lone in (lone_a, lone_b):
+        total = sum(cpu for _, _, cpu in lone["tile_cpu"])
+        for rect, _, cpu in lone["tile_cpu"]:
+            weight[tuple(rect)] = weight.get(tuple(rect), 0.0) + cpu / total / 2
+    share = {}
+    for rect, worker, _ in two["tile_cpu"]:
+        share[worker] = share.get(worker, 0.0) + weight[tuple(rect)]
+    return sorted(share.values(), reverse=True)
 
 
 def main():
@@ -191,20 +196,22 @@ def main():
     # own round: the time two workers at those speeds need, and each worker's speed on its tiles.
     print()
     print("Per round: the 2-thread sweep against the two cores' own speeds in the same round. \"pair time\": "
-          "1 / (1/s_a + 1/s_b), what two workers at the lone cores' speeds need; \"worker speeds\": each "
-          "2-thread worker's tiles, the lone run's thread CPU on them over the worker's, against core "
-          + " and core ".join(str(c) for c in cores) + ".")
+          "1 / (1/s_a + 1/s_b), what two workers at the lone cores' speeds need. \"Larger work share\": of the "
+          "last frame's tiles, weighed by their cost in the lone runs, the share the busier 2-thread worker "
+          "swept (0.5: the two went equally fast), against the share the lone cores' speeds give the faster "
+          "one, max(1/s_a, 1/s_b) / (1/s_a + 1/s_b).")
     print()
     print("| case | round | 1-thread sweep s (unpinned) | pinned to core " + " / ".join(str(c) for c in cores)
-          + " | 2-thread sweep s | speedup | the cores allow | 2-thread sweep over pair time | worker speeds |")
+          + " | 2-thread sweep s | speedup | the cores allow | 2-thread sweep over pair time | "
+          "larger work share, measured / from the lone cores |")
     print("|---|---|---|---|---|---|---|---|---|")
     for ds, size in cases:
         rows = zip(runs[(ds, size, 1)], runs[(ds, size, f"1@{cores[0]}")], runs[(ds, size, f"1@{cores[1]}")],
                    runs[(ds, size, 2)])
         for rnd, (r1, ra, rb, r2) in enumerate(rows, 1):
             pair = 1 / (1 / ra["sweep_s"] + 1 / rb["sweep_s"])
-            speeds = [worker_speeds(r2, lone) for lone in (ra, rb)]
-            shown = "; ".join(f"w{w}: " + " / ".join(f"{sp[w]:.2f}" for sp in speeds) for w in speeds[0])
+            faster = max(1 / ra["sweep_s"], 1 / rb["sweep_s"]) * pair
+            shown = f"{work_shares(r2, ra, rb)[0]:.3f} / {faster:.3f}"
             print(f"| {ds} {size} | {rnd} | {r1['sweep_s']:.4f} | {ra['sweep_s']:.4f} / {rb['sweep_s']:.4f} | "
                   f"{r2['sweep_s']:.4f} | {r1['sweep_s'] / r2['sweep_s']:.2f} | "
                   f"{core_bound(r1['sweep_s'], ra['sweep_s'], rb['sweep_s']):.2f} | {r2['sweep_s'] / pair:.3f} | "
