@@ -92,7 +92,7 @@ def summarise(record):
         workers.setdefault(t["worker"], 0.0)
         workers[t["worker"]] += t["cpu_s"]
     # The last frame's tiles (the same view in every run of a case): which worker swept each,
-    # and its thread CPU, so a 2-thread run's workers can be timed against the lone cores' runs.
+    # and its thread CPU, so a 2-thread run's work can be weighed by what the lone runs spent.
     tile_cpu = [[list(t["rect"]), t["worker"], t["cpu_s"]] for t in tiles]
     sweep = r["totals"]["sweep_s"]  # the last frame's, as the tiles are
     return {
@@ -193,7 +193,7 @@ def main():
                      if p == 2 else "| | | | |"))
     # Round by round: the cores' speeds drift between rounds (and which core the unpinned 1-thread
     # run lands on decides its speed), so the 2-thread sweep is set against the lone cores of its
-    # own round: the time two workers at those speeds need, and each worker's speed on its tiles.
+    # own round: the time two workers at those speeds need, and the busier worker's work share.
     print()
     print("Per round: the 2-thread sweep against the two cores' own speeds in the same round. \"pair time\": "
           "1 / (1/s_a + 1/s_b), what two workers at the lone cores' speeds need. \"Larger work share\": of the "

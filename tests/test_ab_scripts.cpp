@@ -1,13 +1,19 @@
 // The measuring scripts — scripts/ab_pinned.sh (frames, pinned to one core), scripts/ab_load.sh
-// (mesh loads) and scripts/first_touch.sh (page faults): each refuses bad arguments with its
-// usage, and on real runs reports every run, the revisions and the summary lines.
+// (mesh loads), scripts/first_touch.sh (page faults) and scripts/two_thread_question.py: each
+// refuses bad arguments with its usage, and on real runs reports every run, the revisions and the
+// summary lines.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <regex>
+#include <sched.h>
 #include <string>
 #include <sys/wait.h>
+
+#include "test_support.hpp"
 
 namespace {
 
@@ -16,8 +22,7 @@ struct Run {
   std::string out;
 };
 
-Run run_script(const std::string& script, const std::string& args) {
-  const std::string cmd = std::string("bash '") + ZS_SOURCE_DIR + "/scripts/" + script + "' " + args + " 2>&1";
+Run run_command(const std::string& cmd) {
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p);
   std::string out;
@@ -25,6 +30,10 @@ Run run_script(const std::string& script, const std::string& args) {
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+Run run_script(const std::string& script, const std::string& args) {
+  return run_command(std::string("bash '") + ZS_SOURCE_DIR + "/scripts/" + script + "' " + args + " 2>&1");
 }
 
 // Whether some part of the output matches the regular expression.
@@ -114,3 +123,60 @@ TEST_CASE("first_touch.sh: records the revision, the load and both page sizes' f
   CHECK(matches(r.out, "2MiB" + five));
 }
 #endif
+
+TEST_CASE("two_thread_question.py: work shares weigh each worker's tiles by their lone-run cost", "[reports][ab]") {
+  // Three tiles; the lone runs cost them 1:1:2 and 1:3:4 (each normalised, then averaged: 3/16,
+  // 5/16, 8/16); worker 1 swept the first and the last (11/16), worker 0 the middle one (5/16),
+  // the 2-thread run's own CPU playing no part.
+  const std::string program =
+      "import importlib.util, sys\n"
+      "spec = importlib.util.spec_from_file_location('ttq', sys.argv[1])\n"
+      "ttq = importlib.util.module_from_spec(spec); spec.loader.exec_module(ttq)\n"
+      "a = {'tile_cpu': [[[0, 0, 8, 8], 0, 1.0], [[8, 0, 16, 8], 0, 1.0], [[16, 0, 24, 8], 0, 2.0]]}\n"
+      "b = {'tile_cpu': [[[0, 0, 8, 8], 0, 1.0], [[8, 0, 16, 8], 0, 3.0], [[16, 0, 24, 8], 0, 4.0]]}\n"
+      "two = {'tile_cpu': [[[16, 0, 24, 8], 1, 9.0], [[0, 0, 8, 8], 1, 9.0], [[8, 0, 16, 8], 0, 9.0]]}\n"
+      "print(' '.join('%.6f' % s for s in ttq.work_shares(two, a, b)))\n";
+  const Run r = run_command("python3 -c \"" + program + "\" '" + ZS_SOURCE_DIR + "/scripts/two_thread_question.py' 2>&1");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(r.out == "0.687500 0.312500\n");
+}
+
+TEST_CASE("two_thread_question.py: two rounds on a generated mesh, round by round", "[reports][ab]") {
+  const std::string json = (zs::test::scratch_dir("two-thread") / "runs.json").string();
+  const Run r = run_command(std::string("python3 '") + ZS_SOURCE_DIR + "/scripts/two_thread_question.py' '" +
+                            ZS_CLI_BINARY + "' --rounds 2 --views 2 --cases cube:64 --json '" + json + "' 2>&1");
+  INFO(r.out);
+  cpu_set_t mine;
+  REQUIRE(sched_getaffinity(0, sizeof mine, &mine) == 0);
+  if (CPU_COUNT(&mine) < 2) {  // it pins a run to each of two cores
+    CHECK(r.status != 0);
+    CHECK(r.out.find("needs two cores to run on") != std::string::npos);
+    return;
+  }
+  REQUIRE(r.status == 0);
+  // The medians: one row per thread count, the pinned and concurrent columns on the 2-thread one.
+  CHECK(matches(r.out, R"(\| cube 64 \| 1 \| \d+\.\d{4} \|)"));
+  CHECK(matches(r.out, R"(\| cube 64 \| 2 \| \d+\.\d{4} \|.*\| \d+\.\d{4} / \d+\.\d{4} \| \d+\.\d{2} \|)"));
+  // Round by round: a row per round whose last column holds the busier worker's share of the work
+  // and the share the lone cores predict for the faster one, both at least a half and at most all.
+  const std::regex round_row(R"(\| cube 64 \| (\d) \|.*\| (\d\.\d{3}) / (\d\.\d{3}) \|\n)");
+  int rounds = 0;
+  for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), round_row); it != std::sregex_iterator(); ++it) {
+    ++rounds;
+    CHECK(std::stoi((*it)[1]) == rounds);
+    for (int k : {2, 3}) {
+      CHECK(std::stod((*it)[k]) >= 0.5);
+      CHECK(std::stod((*it)[k]) <= 1.0);
+    }
+  }
+  CHECK(rounds == 2);
+  CHECK(matches(r.out, R"(binary: [0-9a-f]{12}( \(dirty\))?; 2 rounds, medians)"));
+  // Every run's summary, the tiles of the last frame among it (64² in 2×2 tiles: four).
+  std::ifstream in(json);
+  REQUIRE(in);
+  const std::string saved((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* key : {"cube:64:p1", "cube:64:p2", "cube:64:p1@", "cube:64:p1@.+\\+"})
+    CHECK(matches(saved, std::string("\"") + key));
+  CHECK(matches(saved, R"("tile_cpu": \[\s*\[\s*\[\s*0,\s*0,\s*32,\s*32\s*\])"));
+}
