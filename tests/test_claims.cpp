@@ -167,6 +167,41 @@ TEST_CASE("claim table1.two-processor-speedup: against the paper's cell by cell"
               [](json& x) { x["series"][0]["points"][1]["speedup"] = 1.2; }, "0.62");
 }
 
+namespace {
+
+// Every series' four views with this busiest worker's share at p = 2.
+json with_worker_shares(json r, double share) {
+  for (json& s : r["series"]) {
+    s["views"] = json::array();
+    for (int v = 0; v < 4; ++v) s["views"].push_back({{"view", v}, {"busiest_worker_share", {{"2", share}}}});
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("claim table1.two-processor-speedup-workers: speedups against the busiest worker's share", "[claims]") {
+  // Even workers (0.5) and speedups 1.92-1.95: 0.96-0.98 of what they allow.
+  check_claim("table1", "table1.two-processor-speedup-workers", with_worker_shares(table1_results(), 0.5),
+              [](json& x) { x["series"][0]["points"][1]["speedup"] = 1.5; }, "SPX 512² 1.50, its busiest worker at 0.500");
+  // A speedup under 1.8 from uneven workers: 1.62 with the busiest at 0.6 is 0.97 of 1/0.6.
+  json uneven = with_worker_shares(table1_results(), 0.5);
+  uneven["series"][0]["points"][1]["speedup"] = 1.62;
+  for (json& v : uneven["series"][0]["views"]) v["busiest_worker_share"]["2"] = 0.6;
+  const Claim c = find(find_experiment("table1").claims(uneven), "table1.two-processor-speedup-workers");
+  INFO(c.statement);
+  CHECK(c.status == ClaimStatus::Holds);
+  CHECK(c.statement.find("0.97-0.98 on 3 cells, 0 under 0.90") != std::string::npos);
+  CHECK(c.statement.find("under 1.8: SPX 512² 1.62, its busiest worker at 0.600 of the work (1/w = 1.67)") != std::string::npos);
+  // The median over views: one odd view does not move it.
+  uneven["series"][0]["views"][0]["busiest_worker_share"]["2"] = 0.9;
+  CHECK(find(find_experiment("table1").claims(uneven), "table1.two-processor-speedup-workers").statement.find("at 0.600") !=
+        std::string::npos);
+  // No shares recorded (a record from before they were): not measured.
+  CHECK(find(find_experiment("table1").claims(table1_results()), "table1.two-processor-speedup-workers").status ==
+        ClaimStatus::NotMeasured);
+}
+
 TEST_CASE("claim table1.tets-per-second: 1024² on 16 processors against 300 thousand", "[claims]") {
   check_claim("table1", "table1.tets-per-second", table1_results(),
               [](json& x) { x["series"][1]["points"][2]["time_s"] = 44.0; }, "1.51e+05 tets/s");
@@ -420,7 +455,8 @@ TEST_CASE("every experiment's claims are tested here", "[claims]") {
   // The ids above; a claim added to an experiment without a test here fails this.
   const std::vector<std::string> tested{
       "table2.counts-as-printed", "table2.cells-by-construction", "table2.counting-rule",
-      "table1.no-speedup-above-p", "table1.two-processor-speedup", "table1.tets-per-second", "table1.efficiency-16",
+      "table1.no-speedup-above-p", "table1.two-processor-speedup", "table1.two-processor-speedup-workers",
+      "table1.tets-per-second", "table1.efficiency-16",
       "table1.faster-than-paper", "fig3.tiled-faster-on-one-processor", "fig3.l2-hit-rate", "fig3.miss-rate-falls", "fig3.tlb-ratio",
       "fig4.speedup-12", "fig4.speedup-16", "fig4.dynamic-not-worse-than-static", "fig5.16x16-below-5pct",
       "fig5.8x8-worst", "fig5.finer-balances-better", "fig5.adaptive-against-32x32", "simcheck.within-10pct-at-2", "simcheck.schedule-within-10pct-at-2",

@@ -1,6 +1,7 @@
 #include "reports/repro/experiments/table1.hpp"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 
 #include "datasets/data_dir.hpp"
@@ -142,6 +143,64 @@ OverProcessorCount over_processor_count(const json& series, int p, double speedu
   return o;
 }
 
+// The share of a frame's work that its busiest worker swept, each tile weighed by its thread CPU
+// in the 1-processor frame of the same view. Tiles go to workers as they free up, so the shares
+// follow the workers' speeds in that very frame, whatever the host did between frames; nullopt
+// where the two frames' tiles differ.
+std::optional<double> busiest_worker_share(const Frame& one, const Frame& at) {
+  if (one.tiles.size() != at.tiles.size()) return std::nullopt;
+  double total = 0;
+  std::map<int, double> by_worker;
+  for (std::size_t t = 0; t < at.tiles.size(); ++t) {
+    if (!(one.tiles[t].rect == at.tiles[t].rect)) return std::nullopt;
+    total += one.tiles[t].cpu_s;
+    by_worker[at.tiles[t].worker] += one.tiles[t].cpu_s;
+  }
+  if (!(total > 0)) return std::nullopt;
+  double most = 0;
+  for (const auto& [worker, cpu] : by_worker) most = std::max(most, cpu);
+  return most / total;
+}
+
+// The median over a series' views of its busiest worker's share at p processors (nullopt: none
+// recorded).
+std::optional<double> median_busiest_share(const json& series, int p) {
+  if (!series.contains("views")) return std::nullopt;
+  std::vector<double> shares;
+  const std::string at = std::to_string(p);
+  for (const json& v : series["views"])
+    if (v.contains("busiest_worker_share") && v["busiest_worker_share"].contains(at))
+      shares.push_back(v["busiest_worker_share"][at]);
+  if (shares.empty()) return std::nullopt;
+  std::sort(shares.begin(), shares.end());
+  const std::size_t n = shares.size();
+  return n % 2 ? shares[n / 2] : 0.5 * (shares[n / 2 - 1] + shares[n / 2]);
+}
+
+// A 2-processor speedup counts as what its workers allow when speedup × share reaches this.
+constexpr double kWorkersAllow = 0.9;
+
+// The measured 2-processor speedups beside their busiest worker's share of the work (see
+// table1.two-processor-speedup-workers).
+std::string workers_markdown(const json& series) {
+  std::vector<std::vector<std::string>> rows;
+  for (const json& s : series) {
+    const json* two = series_point(s, 2);
+    const std::optional<double> w = median_busiest_share(s, 2);
+    if (!two || (*two)["source"] != "measured" || !w) continue;
+    const double speedup = (*two)["speedup"];
+    rows.push_back({s["label"].get<std::string>(), fmt("%.2f", speedup), fmt("%.3f", *w), fmt("%.2f", 1 / *w),
+                    fmt("%.2f", 1 / (1 - *w)), fmt("%.2f", speedup * *w)});
+  }
+  if (rows.empty()) return "";
+  return "\n## Two processors against their workers\n\nThe busiest worker's share of each 2-processor frame's work "
+         "(its tiles weighed by their thread CPU in the 1-processor frame of the same view; median over views): the "
+         "pair's speedup over its faster core alone is 1/share, over its slower one 1/(1 - share).\n\n" +
+         markdown_table({"dataset, size", "p=2 speedup", "busiest worker's share", "1/share", "1/(1 - share)",
+                         "speedup × share"},
+                        rows);
+}
+
 }  // namespace
 
 std::vector<Claim> table1_claims(const json& r) {
@@ -217,6 +276,43 @@ std::vector<Claim> table1_claims(const json& r) {
                                    "measured 2-processor speedups are " + fmt("%.2f", lo) + "-" + fmt("%.2f", hi) +
                                        " times the paper's on the same " + std::to_string(cells) + " cells",
                                    {{"cells", ev}}, paper));
+  }
+  // Measured 2-processor speedups against what their own workers allow. With two uneven cores,
+  // workers at speeds v_fast and v_slow share a frame's work as v_fast : v_slow, so the busiest
+  // worker's share w says how uneven the pair was in that frame; the pair's speedup over the
+  // faster core alone is 1/w (over the slower one, 1/(1 − w)). So speedup × w reaches 1 where the
+  // 1-processor frames had the faster core and sharing the frame cost nothing.
+  {
+    double lo = 1e9, hi = 0;
+    int cells = 0, short_cells = 0;
+    json ev = json::array();
+    std::string below;
+    for (const json& s : series) {
+      const json* two = series_point(s, 2);
+      const std::optional<double> w = median_busiest_share(s, 2);
+      if (!two || (*two)["source"] != "measured" || !w) continue;
+      ++cells;
+      const double speedup = (*two)["speedup"], e = speedup * *w;
+      lo = std::min(lo, e), hi = std::max(hi, e);
+      short_cells += e < kWorkersAllow;
+      ev.push_back({{"series", s["label"]}, {"speedup", speedup}, {"busiest_worker_share", *w}, {"speedup_times_share", e}});
+      if (speedup < 1.8) {
+        if (!below.empty()) below += "; ";
+        below += s["label"].get<std::string>() + " " + fmt("%.2f", speedup) + ", its busiest worker at " + fmt("%.3f", *w) +
+                 " of the work (1/w = " + fmt("%.2f", 1 / *w) + ")";
+      }
+    }
+    if (cells == 0)
+      out.push_back(unmeasured_claim("table1.two-processor-speedup-workers",
+                                     "no measured 2-processor point with its workers' shares recorded"));
+    else
+      out.push_back(measured_claim(
+          "table1.two-processor-speedup-workers", short_cells == 0,
+          "measured 2-processor speedups times their busiest worker's share of the work (median over views; 1: as "
+          "fast as the two workers' own speeds allow over the faster one) are " + fmt("%.2f", lo) + "-" + fmt("%.2f", hi) +
+              " on " + std::to_string(cells) + " cells, " + std::to_string(short_cells) + " under " +
+              fmt("%.2f", kWorkersAllow) + (below.empty() ? "; none under 1.8" : "; under 1.8: " + below),
+          {{"cells", ev}}));
   }
   // Throughput at 1024² on 16 processors, the abstract's figure (simulated beyond the cores here).
   {
@@ -351,8 +447,14 @@ ReproArtefact run_table1(ReproContext& ctx) {
         }
         return fs;
       });
-      json view = {{"view", v}, {"rot_y_deg", views[v]}, {"frame_s", json::object()}, {"host_probe_s", json::object()}};
+      json view = {{"view", v}, {"rot_y_deg", views[v]}, {"frame_s", json::object()}, {"host_probe_s", json::object()},
+                   {"busiest_worker_share", json::object()}};
+      const auto first = std::find(measured.begin(), measured.end(), 1);
+      const Frame* frame_one = first == measured.end() ? nullptr : &frames[first - measured.begin()];
       for (std::size_t i = 0; i < frames.size(); ++i) {
+        if (frame_one && measured[i] > 1)
+          if (const std::optional<double> w = busiest_worker_share(*frame_one, frames[i]))
+            view["busiest_worker_share"][std::to_string(measured[i])] = *w;
         identical &= image_hash(frames[i].image) == image_hash(frames.front().image);
         (measured[i] == 1 ? one : at[measured[i]]).push_back(frame_timing(frames[i]));
         faults_at[measured[i]].push_back(view_faults[i]);
@@ -405,6 +507,8 @@ ReproArtefact run_table1(ReproContext& ctx) {
   notes.push_back("A fixed host probe (about 2 ms of single-thread work on data in the core's caches) is timed just before "
                   "and just after every timed frame; each series keeps every view's frame times and probes, and a "
                   "speedup above its processor count is set against its views' own speedups and the probe's change.");
+  notes.push_back("Each view's multi-processor frames record their busiest worker's share of the work, the tiles weighed "
+                  "by their thread CPU in the view's 1-processor frame: the two cores' speeds in that very frame.");
   notes.push_back("Tiling: square tiles of " + std::to_string(plan.tile_pixels) +
                   " pixels, dynamic scheduler (the paper's tile counter). The paper's own tiling for Table 1 is not "
                   "known here.");
@@ -428,8 +532,9 @@ ReproArtefact run_table1(ReproContext& ctx) {
   a.markdown = "# Table 1: rendering times (seconds per frame)\n\nEach cell: the paper's time on " + paper_machine() +
                " / ours (ours / paper's); * simulated.\n\n" + side_by_side_markdown(series) + "\n" +
                claims_markdown(table1_claims(results)) + "\n## Speedup\n\n" +
-               series_markdown(series, "dataset, size", "%.2f", "speedup") + "\n## Load imbalance (Ma)\n\n" +
-               series_markdown(series, "dataset, size", "%.3f", "imbalance") + "\n" + notes_markdown(results);
+               series_markdown(series, "dataset, size", "%.2f", "speedup") + workers_markdown(series) +
+               "\n## Load imbalance (Ma)\n\n" + series_markdown(series, "dataset, size", "%.3f", "imbalance") + "\n" +
+               notes_markdown(results);
   return a;
 }
 
