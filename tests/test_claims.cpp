@@ -160,6 +160,20 @@ TEST_CASE("claim table1.no-speedup-above-p: a speedup above p is explained only 
   CHECK(spell.statement.find("95% interval 2.34-2.56") != std::string::npos);
   CHECK(spell.status == ClaimStatus::Holds);
   CHECK(spell.statement.find("fastest frames 1 s at p=1 and 0.5 s, a speedup of 2.00") != std::string::npos);
+  // Tight views and a steady probe again, but uneven workers: the busiest swept 0.55 of the work,
+  // so over the slower core alone the pair allows 1/0.45 = 2.22.
+  plant_views(r, {{2.1, 1.0}, {2.11, 1.0}, {2.09, 1.0}, {2.1, 1.0}}, 1e-3, 1e-3);
+  for (json& v : r["series"][0]["views"]) v["busiest_worker_share"] = {{"2", 0.55}};
+  const Claim uneven = find(claims(r), "table1.no-speedup-above-p");
+  INFO(uneven.statement);
+  CHECK(uneven.status == ClaimStatus::Holds);
+  CHECK(uneven.statement.find("the busiest worker at 0.550 of the work, 1/(1 - w) = 2.22)") != std::string::npos);
+  // Nearly even workers (0.51: 2.04, 2.08 with the 2% allowance) do not cover 2.1.
+  for (json& v : r["series"][0]["views"]) v["busiest_worker_share"] = {{"2", 0.51}};
+  const Claim even = find(claims(r), "table1.no-speedup-above-p");
+  INFO(even.statement);
+  CHECK(even.status == ClaimStatus::Fails);
+  CHECK(even.statement.find("1/(1 - w) = 2.04: not explained") != std::string::npos);
 }
 
 TEST_CASE("claim table1.two-processor-speedup: against the paper's cell by cell", "[claims]") {

@@ -85,64 +85,6 @@ std::string side_by_side_markdown(const json& series) {
   return markdown_table(header, rows);
 }
 
-// A measured speedup counts as above its processor count beyond this share of p.
-constexpr double kAboveP = 1.02;
-
-// A measured speedup above its processor count, against its own measurements: the speedups of
-// its views one by one (each view's p = 1 and p frames rendered back to back) and the host
-// probe timed around those frames.
-struct OverProcessorCount {
-  int views = 0;
-  double low = 0, high = 0;  // the views' speedups
-  MeanInterval ci;           // of their mean
-  double probe_ratio = 1;    // probe time around the p = 1 frames over that around the p frames
-  double corrected = 0;      // the speedup over the probe ratio
-  // The fastest p = 1 frame over the fastest p frame: disturbance only ever adds time, so the
-  // fastest frames are the least disturbed (the views of a turntable do similar work).
-  double fastest_one_s = 0, fastest_at_s = 0, fastest_speedup = 0;
-  bool explained = false;
-
-  std::string describe() const {
-    if (views < 2) return "no per-view times recorded";
-    return std::to_string(views) + " views' speedups " + fmt("%.2f", low) + "-" + fmt("%.2f", high) + ", 95% interval " +
-           fmt("%.2f", ci.low) + "-" + fmt("%.2f", ci.high) + " of their mean; the host probe took " +
-           fmt("%.3f", probe_ratio) + "x as long around the p=1 frames, " + fmt("%.2f", corrected) +
-           " corrected; fastest frames " + fmt("%.3g", fastest_one_s) + " s at p=1 and " + fmt("%.3g", fastest_at_s) +
-           " s, a speedup of " + fmt("%.2f", fastest_speedup);
-  }
-};
-
-OverProcessorCount over_processor_count(const json& series, int p, double speedup) {
-  OverProcessorCount o;
-  o.corrected = speedup;
-  if (!series.contains("views")) return o;
-  const std::string one = "1", at = std::to_string(p);
-  std::vector<double> ratios, probe_one, probe_at, frames_one, frames_at;
-  for (const json& v : series["views"]) {
-    const json& f = v["frame_s"];
-    if (!f.contains(one) || !f.contains(at) || f[at].get<double>() <= 0) continue;
-    ratios.push_back(f[one].get<double>() / f[at].get<double>());
-    frames_one.push_back(f[one]);
-    frames_at.push_back(f[at]);
-    if (v.contains("host_probe_s") && v["host_probe_s"].contains(one) && v["host_probe_s"].contains(at)) {
-      probe_one.push_back(v["host_probe_s"][one]);
-      probe_at.push_back(v["host_probe_s"][at]);
-    }
-  }
-  o.views = static_cast<int>(ratios.size());
-  if (o.views < 2) return o;
-  o.low = *std::min_element(ratios.begin(), ratios.end());
-  o.high = *std::max_element(ratios.begin(), ratios.end());
-  o.ci = mean_interval_95(ratios);
-  o.probe_ratio = probe_ratio(probe_one, probe_at);
-  o.corrected = speedup / o.probe_ratio;
-  o.fastest_one_s = *std::min_element(frames_one.begin(), frames_one.end());
-  o.fastest_at_s = *std::min_element(frames_at.begin(), frames_at.end());
-  o.fastest_speedup = o.fastest_one_s / o.fastest_at_s;
-  o.explained = o.ci.low <= p || o.corrected <= kAboveP * p || o.fastest_speedup <= kAboveP * p;
-  return o;
-}
-
 // The share of a frame's work that its busiest worker swept, each tile weighed by its thread CPU
 // in the 1-processor frame of the same view. Tiles go to workers as they free up, so the shares
 // follow the workers' speeds in that very frame, whatever the host did between frames; nullopt
@@ -180,6 +122,76 @@ std::optional<double> median_busiest_share(const json& series, int p) {
 // A 2-processor speedup counts as what its workers allow when speedup × share reaches this.
 constexpr double kWorkersAllow = 0.9;
 
+// A measured speedup counts as above its processor count beyond this share of p.
+constexpr double kAboveP = 1.02;
+
+// A measured speedup above its processor count, against its own measurements: the speedups of
+// its views one by one (each view's p = 1 and p frames rendered back to back) and the host
+// probe timed around those frames.
+struct OverProcessorCount {
+  int views = 0;
+  double low = 0, high = 0;  // the views' speedups
+  MeanInterval ci;           // of their mean
+  double probe_ratio = 1;    // probe time around the p = 1 frames over that around the p frames
+  double corrected = 0;      // the speedup over the probe ratio
+  // The fastest p = 1 frame over the fastest p frame: disturbance only ever adds time, so the
+  // fastest frames are the least disturbed (the views of a turntable do similar work).
+  double fastest_one_s = 0, fastest_at_s = 0, fastest_speedup = 0;
+  // p = 2: the busiest worker's share of the work (median over views, 0: not recorded), and the
+  // pair's speedup over the slower of the two cores alone, 1/(1 − share).
+  double share = 0, over_slower = 0;
+  bool explained = false;
+
+  std::string describe() const {
+    if (views < 2) return "no per-view times recorded";
+    return std::to_string(views) + " views' speedups " + fmt("%.2f", low) + "-" + fmt("%.2f", high) + ", 95% interval " +
+           fmt("%.2f", ci.low) + "-" + fmt("%.2f", ci.high) + " of their mean; the host probe took " +
+           fmt("%.3f", probe_ratio) + "x as long around the p=1 frames, " + fmt("%.2f", corrected) +
+           " corrected; fastest frames " + fmt("%.3g", fastest_one_s) + " s at p=1 and " + fmt("%.3g", fastest_at_s) +
+           " s, a speedup of " + fmt("%.2f", fastest_speedup) +
+           (share > 0 ? "; the busiest worker at " + fmt("%.3f", share) + " of the work, 1/(1 - w) = " +
+                            fmt("%.2f", over_slower)
+                      : "");
+  }
+};
+
+OverProcessorCount over_processor_count(const json& series, int p, double speedup) {
+  OverProcessorCount o;
+  o.corrected = speedup;
+  if (!series.contains("views")) return o;
+  const std::string one = "1", at = std::to_string(p);
+  std::vector<double> ratios, probe_one, probe_at, frames_one, frames_at;
+  for (const json& v : series["views"]) {
+    const json& f = v["frame_s"];
+    if (!f.contains(one) || !f.contains(at) || f[at].get<double>() <= 0) continue;
+    ratios.push_back(f[one].get<double>() / f[at].get<double>());
+    frames_one.push_back(f[one]);
+    frames_at.push_back(f[at]);
+    if (v.contains("host_probe_s") && v["host_probe_s"].contains(one) && v["host_probe_s"].contains(at)) {
+      probe_one.push_back(v["host_probe_s"][one]);
+      probe_at.push_back(v["host_probe_s"][at]);
+    }
+  }
+  o.views = static_cast<int>(ratios.size());
+  if (o.views < 2) return o;
+  o.low = *std::min_element(ratios.begin(), ratios.end());
+  o.high = *std::max_element(ratios.begin(), ratios.end());
+  o.ci = mean_interval_95(ratios);
+  o.probe_ratio = probe_ratio(probe_one, probe_at);
+  o.corrected = speedup / o.probe_ratio;
+  o.fastest_one_s = *std::min_element(frames_one.begin(), frames_one.end());
+  o.fastest_at_s = *std::min_element(frames_at.begin(), frames_at.end());
+  o.fastest_speedup = o.fastest_one_s / o.fastest_at_s;
+  if (const std::optional<double> w = median_busiest_share(series, p); p == 2 && w && *w < 1) {
+    o.share = *w;
+    o.over_slower = 1 / (1 - *w);
+  }
+  // Or the 1-processor frames had the slower core: within what the pair allows over it.
+  o.explained = o.ci.low <= p || o.corrected <= kAboveP * p || o.fastest_speedup <= kAboveP * p ||
+                (o.over_slower > 0 && speedup <= kAboveP * o.over_slower);
+  return o;
+}
+
 // The measured 2-processor speedups beside their busiest worker's share of the work (see
 // table1.two-processor-speedup-workers).
 std::string workers_markdown(const json& series) {
@@ -190,7 +202,7 @@ std::string workers_markdown(const json& series) {
     if (!two || (*two)["source"] != "measured" || !w) continue;
     const double speedup = (*two)["speedup"];
     rows.push_back({s["label"].get<std::string>(), fmt("%.2f", speedup), fmt("%.3f", *w), fmt("%.2f", 1 / *w),
-                    fmt("%.2f", 1 / (1 - *w)), fmt("%.2f", speedup * *w)});
+                    *w < 1 ? fmt("%.2f", 1 / (1 - *w)) : "-", fmt("%.2f", speedup * *w)});
   }
   if (rows.empty()) return "";
   return "\n## Two processors against their workers\n\nThe busiest worker's share of each 2-processor frame's work "
@@ -209,7 +221,8 @@ std::vector<Claim> table1_claims(const json& r) {
   // No measured speedup above its processor count: Table 1's sanity. A point above it is
   // explained only by measurements: the spread of its views' own speedups (p inside the 95%
   // interval of their mean), the host probe's change of speed between its p = 1 and p frames,
-  // or its fastest frames (the least disturbed) giving a speedup within p.
+  // its fastest frames (the least disturbed) giving a speedup within p, or, at p = 2, its
+  // workers' shares of the work allowing it over the slower core.
   {
     json above = json::array();
     double worst = 0;
