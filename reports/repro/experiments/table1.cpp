@@ -114,9 +114,22 @@ std::optional<double> median_busiest_share(const json& series, int p) {
     if (v.contains("busiest_worker_share") && v["busiest_worker_share"].contains(at))
       shares.push_back(v["busiest_worker_share"][at]);
   if (shares.empty()) return std::nullopt;
-  std::sort(shares.begin(), shares.end());
-  const std::size_t n = shares.size();
-  return n % 2 ? shares[n / 2] : 0.5 * (shares[n / 2 - 1] + shares[n / 2]);
+  return median(shares);
+}
+
+// A measured 2-processor point whose views recorded their busiest worker's share.
+struct TwoProcessorCell {
+  std::string label;
+  double speedup, share;
+};
+std::vector<TwoProcessorCell> two_processor_cells(const json& series) {
+  std::vector<TwoProcessorCell> cells;
+  for (const json& s : series) {
+    const json* two = series_point(s, 2);
+    const std::optional<double> w = median_busiest_share(s, 2);
+    if (two && (*two)["source"] == "measured" && w) cells.push_back({s["label"], (*two)["speedup"], *w});
+  }
+  return cells;
 }
 
 // A 2-processor speedup counts as what its workers allow when speedup × share reaches this.
@@ -196,14 +209,9 @@ OverProcessorCount over_processor_count(const json& series, int p, double speedu
 // table1.two-processor-speedup-workers).
 std::string workers_markdown(const json& series) {
   std::vector<std::vector<std::string>> rows;
-  for (const json& s : series) {
-    const json* two = series_point(s, 2);
-    const std::optional<double> w = median_busiest_share(s, 2);
-    if (!two || (*two)["source"] != "measured" || !w) continue;
-    const double speedup = (*two)["speedup"];
-    rows.push_back({s["label"].get<std::string>(), fmt("%.2f", speedup), fmt("%.3f", *w), fmt("%.2f", 1 / *w),
-                    *w < 1 ? fmt("%.2f", 1 / (1 - *w)) : "-", fmt("%.2f", speedup * *w)});
-  }
+  for (const TwoProcessorCell& c : two_processor_cells(series))
+    rows.push_back({c.label, fmt("%.2f", c.speedup), fmt("%.3f", c.share), fmt("%.2f", 1 / c.share),
+                    c.share < 1 ? fmt("%.2f", 1 / (1 - c.share)) : "-", fmt("%.2f", c.speedup * c.share)});
   if (rows.empty()) return "";
   return "\n## Two processors against their workers\n\nThe busiest worker's share of each 2-processor frame's work "
          "(its tiles weighed by their thread CPU in the 1-processor frame of the same view; median over views): the "
@@ -296,26 +304,23 @@ std::vector<Claim> table1_claims(const json& r) {
   // faster core alone is 1/w (over the slower one, 1/(1 − w)). So speedup × w reaches 1 where the
   // 1-processor frames had the faster core and sharing the frame cost nothing.
   {
+    const std::vector<TwoProcessorCell> cells = two_processor_cells(series);
     double lo = 1e9, hi = 0;
-    int cells = 0, short_cells = 0;
+    int short_cells = 0;
     json ev = json::array();
     std::string below;
-    for (const json& s : series) {
-      const json* two = series_point(s, 2);
-      const std::optional<double> w = median_busiest_share(s, 2);
-      if (!two || (*two)["source"] != "measured" || !w) continue;
-      ++cells;
-      const double speedup = (*two)["speedup"], e = speedup * *w;
+    for (const TwoProcessorCell& c : cells) {
+      const double e = c.speedup * c.share;
       lo = std::min(lo, e), hi = std::max(hi, e);
       short_cells += e < kWorkersAllow;
-      ev.push_back({{"series", s["label"]}, {"speedup", speedup}, {"busiest_worker_share", *w}, {"speedup_times_share", e}});
-      if (speedup < 1.8) {
+      ev.push_back({{"series", c.label}, {"speedup", c.speedup}, {"busiest_worker_share", c.share}, {"speedup_times_share", e}});
+      if (c.speedup < 1.8) {
         if (!below.empty()) below += "; ";
-        below += s["label"].get<std::string>() + " " + fmt("%.2f", speedup) + ", its busiest worker at " + fmt("%.3f", *w) +
-                 " of the work (1/w = " + fmt("%.2f", 1 / *w) + ")";
+        below += c.label + " " + fmt("%.2f", c.speedup) + ", its busiest worker at " + fmt("%.3f", c.share) +
+                 " of the work (1/w = " + fmt("%.2f", 1 / c.share) + ")";
       }
     }
-    if (cells == 0)
+    if (cells.empty())
       out.push_back(unmeasured_claim("table1.two-processor-speedup-workers",
                                      "no measured 2-processor point with its workers' shares recorded"));
     else
@@ -323,7 +328,7 @@ std::vector<Claim> table1_claims(const json& r) {
           "table1.two-processor-speedup-workers", short_cells == 0,
           "measured 2-processor speedups times their busiest worker's share of the work (median over views; 1: as "
           "fast as the two workers' own speeds allow over the faster one) are " + fmt("%.2f", lo) + "-" + fmt("%.2f", hi) +
-              " on " + std::to_string(cells) + " cells, " + std::to_string(short_cells) + " under " +
+              " on " + std::to_string(cells.size()) + " cells, " + std::to_string(short_cells) + " under " +
               fmt("%.2f", kWorkersAllow) + (below.empty() ? "; none under 1.8" : "; under 1.8: " + below),
           {{"cells", ev}}));
   }
