@@ -134,15 +134,32 @@ def work_shares(two, lone_a, lone_b):
     return sorted(share.values(), reverse=True)
 
 
+def positive(text):
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"a positive integer, got '{text}'")
+    return int(text)
+
+
+def case_list(text):
+    cases = []
+    for c in text.split(","):
+        parts = c.split(":")
+        if len(parts) != 2 or not parts[0] or not parts[1].isdigit() or int(parts[1]) < 1:
+            raise argparse.ArgumentTypeError(f"'{c}' is not DATASET:SIZE")
+        cases.append((parts[0], int(parts[1])))
+    return cases
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("binary")
-    ap.add_argument("--rounds", type=int, default=3)
-    ap.add_argument("--views", type=int, default=10)
-    ap.add_argument("--cases", default="spx:1024,spx1:1024,spx2:1024")
+    ap.add_argument("--rounds", type=positive, default=3)
+    ap.add_argument("--views", type=positive, default=10)
+    ap.add_argument("--cases", type=case_list, default="spx:1024,spx1:1024,spx2:1024",
+                    help="DATASET:SIZE,... (a generated mesh by its bare name: cube:64, not cube:8:64)")
     ap.add_argument("--json", help="write every run's summary here")
     a = ap.parse_args()
-    cases = [(c.split(":")[0], int(c.split(":")[1])) for c in a.cases.split(",")]
+    cases = a.cases
     cores = sorted(os.sched_getaffinity(0))[:2]
     if len(cores) < 2:
         sys.exit("two_thread_question.py: needs two cores to run on, has " + str(len(cores)))

@@ -124,6 +124,18 @@ TEST_CASE("first_touch.sh: records the revision, the load and both page sizes' f
 }
 #endif
 
+TEST_CASE("two_thread_question.py: usage errors exit 2 naming the bad argument", "[reports][ab]") {
+  const std::string script = std::string("python3 '") + ZS_SOURCE_DIR + "/scripts/two_thread_question.py' '" +
+                             ZS_CLI_BINARY + "' ";
+  const Run rounds = run_command(script + "--rounds 0 2>&1");
+  CHECK(rounds.status == 2);
+  CHECK(rounds.out.find("--rounds: a positive integer, got '0'") != std::string::npos);
+  const Run cases = run_command(script + "--cases cube:8:64 2>&1");
+  CHECK(cases.status == 2);
+  CHECK(cases.out.find("'cube:8:64' is not DATASET:SIZE") != std::string::npos);
+  CHECK(run_command(script + "--help 2>&1").status == 0);
+}
+
 TEST_CASE("two_thread_question.py: work shares weigh each worker's tiles by their lone-run cost", "[reports][ab]") {
   // Three tiles; the lone runs cost them 1:1:2 and 1:3:4 (each normalised, then averaged: 3/16,
   // 5/16, 8/16); worker 1 swept the first and the last (11/16), worker 0 the middle one (5/16),
