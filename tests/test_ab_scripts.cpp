@@ -192,3 +192,59 @@ TEST_CASE("two_thread_question.py: two rounds on a generated mesh, round by roun
     CHECK(matches(saved, std::string("\"") + key));
   CHECK(matches(saved, R"("tile_cpu": \[\s*\[\s*\[\s*0,\s*0,\s*32,\s*32\s*\])"));
 }
+
+TEST_CASE("large_mesh_targets.sh: usage errors exit 2 with the usage, --help exits 0", "[reports][ab]") {
+  const Run bad = run_script("large_mesh_targets.sh", "only-one-argument");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("scripts/large_mesh_targets.sh NEW_BINARY BASE_BINARY") != std::string::npos);
+  const std::string bin = ZS_CLI_BINARY;
+  const Run rounds = run_script("large_mesh_targets.sh", "'" + bin + "' '" + bin + "' 0");
+  CHECK(rounds.status == 2);
+  CHECK(rounds.out.find("rounds must be a positive integer, got '0'") != std::string::npos);
+  const Run views = run_script("large_mesh_targets.sh", "'" + bin + "' '" + bin + "' 1 cube:3 32 1 two");
+  CHECK(views.status == 2);
+  CHECK(views.out.find("views must be a positive integer, got 'two'") != std::string::npos);
+  const Run missing = run_script("large_mesh_targets.sh", "'" + bin + "' /nonexistent/zsweep");
+  CHECK(missing.status == 1);
+  CHECK(missing.out.find("/nonexistent/zsweep: not an executable") != std::string::npos);
+  const Run help = run_script("large_mesh_targets.sh", "--help");
+  CHECK(help.status == 0);
+  CHECK(help.out.find("Targets: mean frame NEW") != std::string::npos);
+  CHECK(help.out.find("set -euo") == std::string::npos);  // the comment only
+}
+
+TEST_CASE("large_mesh_targets.sh: a turntable against per-view processes, phase by phase", "[reports][ab]") {
+  // The base is the same binary behind a wrapper whose help lacks --turntable, so the script
+  // renders each of its views in a process of its own, as it does for a binary from before it.
+  const auto dir = zs::test::scratch_dir("large-mesh-targets");
+  const std::string wrapper = (dir / "before-turntable").string();
+  {
+    std::ofstream w(wrapper);
+    w << "#!/usr/bin/env bash\n"
+         "if [[ \"${1:-}\" == render && \"${2:-}\" == --help ]]; then '"
+      << ZS_CLI_BINARY << "' \"$@\" 2>&1 | grep -v -- --turntable; exit 0; fi\n"
+      << "exec '" << ZS_CLI_BINARY << "' \"$@\"\n";
+  }
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  const Run r = run_script("large_mesh_targets.sh", std::string("'") + ZS_CLI_BINARY + "' '" + wrapper + "' 2 cube:3 32 1 2");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(matches(r.out, R"(new:  .*, revision [0-9a-f]{12})"));
+  CHECK(matches(r.out, R"(base: .*before-turntable, revision [0-9a-f]{12})"));
+  // Two rounds of each; in every run the sweep and the set-up + culling are parts of the frame.
+  const std::regex run_line(
+      R"((new|base) round=(\d) load_s=\S+ mean_frame_s=(\S+) mean_sweep_s=(\S+) mean_setup_cull_s=(\S+) )"
+      R"(setup_cull_share=(\S+) peak_rss_bytes=\d+\n)");
+  int runs = 0;
+  for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), run_line); it != std::sregex_iterator(); ++it) {
+    ++runs;
+    const double frame = std::stod((*it)[3]), sweep = std::stod((*it)[4]), setup_cull = std::stod((*it)[5]);
+    CHECK(sweep > 0);
+    CHECK(setup_cull > 0);
+    CHECK(sweep + setup_cull <= frame * (1 + 1e-9));
+    CHECK(std::stod((*it)[6]) == Approx(setup_cull / frame).epsilon(1e-6));
+  }
+  CHECK(runs == 4);
+  CHECK(matches(r.out, R"(new/base: mean frame \d+\.\d{3}, sweep \d+\.\d{3}, set-up \+ culling \d+\.\d{3}, )"
+                       R"(load \d+\.\d{3}, peak RSS \d+\.\d{3}\n)"));
+}
