@@ -22,6 +22,7 @@ if [[ "${1:-}" == "-h" || "${1:-}" == "--help" || $# -lt 2 ]]; then
 fi
 new="$1" base="$2"
 rounds="${3:-3}"; ds="${4:-spx3}"; size="${5:-1024}"; threads="${6:-2}"; views="${7:-10}"
+[[ -x /usr/bin/time ]] || { echo "large_mesh_targets.sh: needs /usr/bin/time for the peak RSS (Debian: time)" >&2; exit 1; }
 for b in "$new" "$base"; do [[ -x "$b" ]] || { echo "large_mesh_targets.sh: $b: not an executable" >&2; exit 1; }; done
 for a in rounds:"$rounds" size:"$size" threads:"$threads" views:"$views"; do
   [[ "${a#*:}" =~ ^[1-9][0-9]*$ ]] ||
