@@ -111,12 +111,11 @@ class TileSweeper {
         const PixelList& list = list_[p];
         counts_.entries_composited += list.length;  // the final exit: nothing behind it
         if (list.block) blocks_.release(list.block, list.capacity);  // begin() resets the lists
-        float* out = image.pixel(x, y);
-        out[0] = light_[p * 4 + 0];
-        out[1] = light_[p * 4 + 1];
-        out[2] = light_[p * 4 + 2];
-        out[3] = 1.0f - light_[p * 4 + 3];
+        store_pixel(image.pixel(x, y), &light_[p * 4]);
       }
+#if defined(__SSE2__)
+    _mm_sfence();  // the streamed pixels are visible before the tile is reported done
+#endif
     blocks_.end_tile();
   }
 
@@ -189,6 +188,26 @@ class TileSweeper {
       assert(queued_count_ < queued_.size());
       queued_[queued_count_++] = static_cast<std::uint32_t>(p);
     }
+  }
+
+  // (r, g, b, 1 − T) of one pixel into the frame's image, streamed past the caches where SSE is
+  // there. Nothing reads the image during the sweep, so a cached write only fetches the line
+  // first; and a tile's rows end where the next tile's begin, whose lines the other worker is
+  // writing at the same time. The image's floats come from operator new or aligned_alloc
+  // (BigVector), so every pixel is 16-byte aligned, as a streaming store needs.
+  static void store_pixel(float* out, const float* light) {
+    assert((reinterpret_cast<std::uintptr_t>(out) & 15) == 0);
+#if defined(__SSE2__)
+    const __m128 v = _mm_loadu_ps(light);
+    const __m128 alpha = _mm_sub_ps(_mm_set1_ps(1.0f), v);
+    const __m128 rgb = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    _mm_stream_ps(out, _mm_or_ps(_mm_and_ps(rgb, v), _mm_andnot_ps(rgb, alpha)));
+#else
+    out[0] = light[0];
+    out[1] = light[1];
+    out[2] = light[2];
+    out[3] = 1.0f - light[3];
+#endif
   }
 
   // A full block is replaced by one twice its size.
