@@ -1,7 +1,9 @@
 // The measuring scripts — scripts/ab_pinned.sh (frames, pinned to one core), scripts/ab_load.sh
-// (mesh loads), scripts/first_touch.sh (page faults) and scripts/two_thread_question.py: each
-// refuses bad arguments with its usage, and on real runs reports every run, the revisions and the
-// summary lines.
+// (mesh loads), scripts/first_touch.sh (page faults), scripts/two_thread_question.py,
+// scripts/large_mesh_targets.sh (the SPX3 turntable against a baseline) and
+// scripts/scheduler_tile_cpu.py (two workers' tiles against the lone cores): each refuses bad
+// arguments with its usage, and on real runs reports every run, the revisions and the summary
+// lines.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -247,4 +249,66 @@ TEST_CASE("large_mesh_targets.sh: a turntable against per-view processes, phase 
   CHECK(runs == 4);
   CHECK(matches(r.out, R"(new/base: mean frame \d+\.\d{3}, sweep \d+\.\d{3}, set-up \+ culling \d+\.\d{3}, )"
                        R"(load \d+\.\d{3}, peak RSS \d+\.\d{3}\n)"));
+}
+
+TEST_CASE("scheduler_tile_cpu.py: usage errors exit 2 naming the bad argument", "[reports][ab]") {
+  const std::string script = std::string("python3 '") + ZS_SOURCE_DIR + "/scripts/scheduler_tile_cpu.py' '" +
+                             ZS_CLI_BINARY + "' ";
+  const Run rounds = run_command(script + "--rounds 0 -- cube:8 2>&1");
+  CHECK(rounds.status == 2);
+  CHECK(rounds.out.find("--rounds: a positive integer, got '0'") != std::string::npos);
+  const Run no_case = run_command(script + "2>&1");
+  CHECK(no_case.status == 2);
+  CHECK(no_case.out.find("RENDER_ARGS after -- (at least the mesh) are required") != std::string::npos);
+  const Run missing = run_command(std::string("python3 '") + ZS_SOURCE_DIR +
+                                  "/scripts/scheduler_tile_cpu.py' /nonexistent/zsweep -- cube:8 2>&1");
+  CHECK(missing.status == 1);
+  CHECK(missing.out.find("/nonexistent/zsweep: not an executable") != std::string::npos);
+  CHECK(run_command(script + "--help 2>&1").status == 0);
+}
+
+TEST_CASE("scheduler_tile_cpu.py: each worker's tile CPU against the lone core nearer its own", "[reports][ab]") {
+  // Worker 0 swept A and B in 3 s of CPU, which took core 0 alone 3 s and core 1 4 s: 1.00 against
+  // core 0 (0.75 against core 1 is further from 1). Worker 1 swept C in 5 s, which took core 0 4 s
+  // and core 1 2 s: 1.25 against core 0.
+  const std::string program =
+      "import importlib.util, sys\n"
+      "spec = importlib.util.spec_from_file_location('stc', sys.argv[1])\n"
+      "stc = importlib.util.module_from_spec(spec); spec.loader.exec_module(stc)\n"
+      "c0 = {'A': {'cpu_s': 1.0}, 'B': {'cpu_s': 2.0}, 'C': {'cpu_s': 4.0}}\n"
+      "c1 = {'A': {'cpu_s': 2.0}, 'B': {'cpu_s': 2.0}, 'C': {'cpu_s': 2.0}}\n"
+      "two = {'A': {'worker': 0, 'cpu_s': 1.5}, 'B': {'worker': 0, 'cpu_s': 1.5}, 'C': {'worker': 1, 'cpu_s': 5.0}}\n"
+      "print(' '.join('%.6f' % r for r in stc.worker_ratios(two, [c0, c1])))\n";
+  const Run r = run_command("python3 -c \"" + program + "\" '" + ZS_SOURCE_DIR + "/scripts/scheduler_tile_cpu.py' 2>&1");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(r.out == "1.000000 1.250000\n");
+}
+
+TEST_CASE("scheduler_tile_cpu.py: one round on a generated mesh, every scheduler", "[reports][ab]") {
+  const Run r = run_command(std::string("python3 '") + ZS_SOURCE_DIR + "/scripts/scheduler_tile_cpu.py' '" +
+                            ZS_CLI_BINARY + "' --rounds 1 --repeat 2 -- cube:16 --size 128 2>&1");
+  INFO(r.out);
+  cpu_set_t mine;
+  REQUIRE(sched_getaffinity(0, sizeof mine, &mine) == 0);
+  if (CPU_COUNT(&mine) < 2 || !CPU_ISSET(0, &mine) || !CPU_ISSET(1, &mine)) {  // it pins runs to cores 0 and 1
+    CHECK(r.status != 0);
+    CHECK(r.out.find("needs two cores to run on") != std::string::npos);
+    return;
+  }
+  REQUIRE(r.status == 0);
+  CHECK(matches(r.out, R"(binary: [0-9a-f]{12}( \(dirty\))?; case: render cube:16 --size 128 --repeat 2; 1 rounds)"));
+  CHECK(matches(r.out, R"(round 1: lone sweep core 0 \d+\.\d{4} s, core 1 \d+\.\d{4} s)"));
+  // Round robin gives both workers tiles; the other two may leave a worker none on a small frame.
+  for (const char* scheduler : {"static", "dynamic", "work-stealing"}) {
+    const std::regex cell(std::string(" ") + scheduler +
+                          R"(: sweep \d+\.\d{4} s = \d+\.\d{3} of pair, worker tile CPU / lone (\d+\.\d{3}|none) (\d+\.\d{3}|none))");
+    std::smatch m;
+    REQUIRE(std::regex_search(r.out, m, cell));
+    for (int k : {1, 2}) {
+      if (std::string(scheduler) == "static") REQUIRE(m[k] != "none");
+      if (m[k] != "none") CHECK(std::stod(m[k]) > 0);
+    }
+  }
+  CHECK(matches(r.out, R"(load after: \S+ \S+ \S+\n)"));
 }
