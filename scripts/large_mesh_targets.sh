@@ -43,7 +43,6 @@ run_binary() {  # label binary round
     /usr/bin/time -v "$bin" render "$ds" --size "$size" --threads "$threads" --turntable "$views" \
       >"$out/tt.json" 2>"$out/time.txt"
     mean="$(field "$out/tt.json" 'r["results"]["turntable"]["mean_total_s"]')"
-    setup="$(field "$out/tt.json" 'sum(f["setup_s"] + f["cull_s"] for f in r["results"]["turntable"]["frames"]) / sum(f["total_s"] for f in r["results"]["turntable"]["frames"])')"
     sweep="$(field "$out/tt.json" 'sum(f["sweep_s"] for f in r["results"]["turntable"]["frames"]) / len(r["results"]["turntable"]["frames"])')"
     setup_cull="$(field "$out/tt.json" 'sum(f["setup_s"] + f["cull_s"] for f in r["results"]["turntable"]["frames"]) / len(r["results"]["turntable"]["frames"])')"
     peak="$(rss "$out/time.txt")"
@@ -58,9 +57,10 @@ run_binary() {  # label binary round
       sw="$(field "$out/one.json" "$sw + (r['results']['totals']['sweep_s'] if 'results' in r else r['frame']['sweep_s'])")"
       local p; p="$(rss "$out/time.txt")"; ((p > peak_max)) && peak_max="$p"
     done
-    mean="$(python3 -c "print($sum / $views)")"; setup="$(python3 -c "print($su / $sum)")"; peak="$peak_max"
+    mean="$(python3 -c "print($sum / $views)")"; peak="$peak_max"
     sweep="$(python3 -c "print($sw / $views)")"; setup_cull="$(python3 -c "print($su / $views)")"
   fi
+  setup="$(python3 -c "print($setup_cull / $mean)")"  # the frames' share: both are means over the views
   echo "$label round=$r load_s=$load mean_frame_s=$mean mean_sweep_s=$sweep mean_setup_cull_s=$setup_cull" \
     "setup_cull_share=$setup peak_rss_bytes=$peak" | tee -a "$out/runs.txt"
 }

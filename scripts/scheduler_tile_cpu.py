@@ -20,17 +20,12 @@ import subprocess
 import sys
 import tempfile
 
+SCRIPTS = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, SCRIPTS)  # also when loaded by path, as the tests do
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+from two_thread_question import positive  # noqa: E402
+
 SCHEDULERS = ("static", "dynamic", "work-stealing")
-
-
-def positive(text):
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"a positive integer, got '{text}'")
-    return value
 
 
 def render(binary, args, stats, pin=None):
@@ -44,10 +39,9 @@ def render(binary, args, stats, pin=None):
 
 
 def revision(binary):
-    """The revision the binary records (12 digits, "(dirty)" if built from a dirty tree)."""
-    out = subprocess.run([binary, "render", "cube:2", "--size", "8"], capture_output=True, text=True).stdout
-    build = json.loads(out).get("context", {}).get("build", {}) if out.strip() else {}
-    return build.get("revision", "unknown")[:12] + (" (dirty)" if build.get("dirty") else "")
+    """The revision the binary records, as the shell A/B scripts print it (binary_revision.sh)."""
+    return subprocess.run(["bash", "-c", 'source "$1/binary_revision.sh" && binary_revision "$2"', "-", SCRIPTS, binary],
+                          capture_output=True, text=True).stdout.strip()
 
 
 def worker_ratios(two, lone):
@@ -83,7 +77,7 @@ def main():
         parser.error("RENDER_ARGS after -- (at least the mesh) are required")
     if not os.access(opts.binary, os.X_OK):
         sys.exit(f"scheduler_tile_cpu.py: {opts.binary}: not an executable")
-    if len(os.sched_getaffinity(0)) < 2 or not {0, 1} <= os.sched_getaffinity(0):
+    if not {0, 1} <= os.sched_getaffinity(0):
         sys.exit("scheduler_tile_cpu.py: needs two cores to run on (0 and 1)")
     args = [*render_args, "--repeat", str(opts.repeat)]
     with open("/proc/loadavg") as f:
