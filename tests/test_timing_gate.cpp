@@ -80,3 +80,40 @@ TEST_CASE("timing gate: threads sharing a core are disturbed, a sleeping block i
     CHECK_FALSE(gate.loaded());
   }
 }
+
+TEST_CASE("timing gate: a block its own measurements call disturbed is rerun within the retries", "[reports][gate]") {
+  GateOptions o = switches_only();
+  o.max_involuntary_per_s = 1e9;
+  o.max_retries = 2;
+  SECTION("disturbed once, then not") {
+    TimingGate gate(o, 2);
+    int calls = 0;
+    const int kept = gate.run([&] { return ++calls; }, [](int call) { return call == 1; });
+    CHECK(calls == 2);
+    CHECK(kept == 2);
+    const auto during = gate.load_json()["during"];
+    CHECK(during["self_disturbed_reruns"] == 1);
+    CHECK(during["self_disturbed_kept_blocks"] == 0);
+    CHECK(during["rerun_blocks"] == 1);
+    CHECK(during["timed_blocks"] == 1);
+  }
+  SECTION("disturbed every time: the last run is kept and counted, not labelled loaded") {
+    TimingGate gate(o, 2);
+    int calls = 0;
+    const int kept = gate.run([&] { return ++calls; }, [](int) { return true; });
+    CHECK(calls == 3);
+    CHECK(kept == 3);
+    const auto during = gate.load_json()["during"];
+    CHECK(during["self_disturbed_reruns"] == 2);
+    CHECK(during["self_disturbed_kept_blocks"] == 1);
+    CHECK_FALSE(gate.loaded());
+  }
+  SECTION("no retries allowed") {
+    o.max_retries = 0;
+    TimingGate gate(o, 2);
+    int calls = 0;
+    gate.run([&] { return ++calls; }, [](int) { return true; });
+    CHECK(calls == 1);
+    CHECK(gate.load_json()["during"]["self_disturbed_kept_blocks"] == 1);
+  }
+}

@@ -90,6 +90,8 @@ nlohmann::json TimingGate::load_json() const {
   json d = machine_load_json(during, cores_);
   d["timed_blocks"] = blocks_;
   d["rerun_blocks"] = retried_;
+  d["self_disturbed_reruns"] = self_disturbed_reruns_;
+  d["self_disturbed_kept_blocks"] = self_disturbed_kept_;
   d["loaded_blocks"] = loaded_blocks_;
   d["worst_block_others_cores"] = worst_others_;
   d["waited_s"] = waited_s_;

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,14 @@ class TimingGate {
   // last run's result is returned and its load kept.
   template <class Block>
   auto run(Block&& block) {
+    return run(std::forward<Block>(block), [](const auto&) { return false; });
+  }
+  // The same, and also rerun while `disturbed(result)` says the block's own measurements show
+  // it was disturbed (a block too short for the load to judge, whose threads were off their
+  // cores): within the same max_retries. A disturbed block kept because the retries ran out is
+  // counted, not labelled loaded: its measurements say how much it was disturbed.
+  template <class Block, class Judge>
+  auto run(Block&& block, Judge&& disturbed) {
     for (int attempt = 0;; ++attempt) {
       wait_for_quiet();
       const LoadSnapshot from = load_snapshot();
@@ -49,10 +58,16 @@ class TimingGate {
       const ProcessCounts counts = process.end();
       const std::uint64_t children = children_involuntary_switches() - children_from;
       const MachineLoad load = machine_load(from, load_snapshot());
-      if (!should_retry(load, attempt)) {
-        keep(load, counts, children, attempt);
-        return result;
+      if (should_retry(load, attempt)) continue;
+      const bool self_disturbed = disturbed(std::as_const(result));
+      if (self_disturbed && attempt < options_.max_retries) {
+        ++self_disturbed_reruns_;
+        if (note_) note_("a timing's own measurements show it disturbed: rerunning it");
+        continue;
       }
+      self_disturbed_kept_ += self_disturbed;
+      keep(load, counts, children, attempt);
+      return result;
     }
   }
 
@@ -78,6 +93,7 @@ class TimingGate {
   MachineLoad before_;
   double kept_wall_s_ = 0, kept_others_s_ = 0, kept_self_s_ = 0, waited_s_ = 0, worst_others_ = 0;
   int blocks_ = 0, retried_ = 0, loaded_blocks_ = 0;
+  int self_disturbed_reruns_ = 0, self_disturbed_kept_ = 0;
   std::uint64_t involuntary_switches_ = 0, cpu_migrations_ = 0;
   bool migrations_known_ = true;
   bool others_known_ = true;

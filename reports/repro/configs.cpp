@@ -1,5 +1,6 @@
 #include "reports/repro/configs.hpp"
 
+#include "reports/lib/frame_disturbance.hpp"
 #include "reports/lib/host_probe.hpp"
 #include "zsweep/render/render_frame.hpp"
 
@@ -32,7 +33,7 @@ ConfigSet measure_configs(ReproContext& ctx, const std::string& role, int size,
           probes.push_back(probe_s);
         }
         return fs;
-      });
+      }, OffCoreJudge{});
       for (std::size_t i = 0; i < frames.size(); ++i) {
         const std::uint64_t h = image_hash(frames[i].image);
         if (rep == 0 && i == 0) first_hash[c] = h;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "reports/lib/frame_disturbance.hpp"
 #include "reports/lib/measured_scaling.hpp"
 #include "reports/lib/metrics.hpp"
 #include "reports/lib/paper_figures.hpp"
@@ -101,7 +102,7 @@ ReproArtefact run_policies(ReproContext& ctx) {
           for (int rep = 0; rep < plan.policy_repeats; ++rep) {
             ctx.progress.step(r.label + " " + size_text(plan.policy_size) + " " + tiling + " " + sched_name + " " +
                               alloc + " p=" + std::to_string(threads));
-            const Frame f = ctx.gate.run([&] { return render_frame(d.scene, d.topo, cam, o); });
+            const Frame f = ctx.gate.run([&] { return render_frame(d.scene, d.topo, cam, o); }, OffCoreJudge{});
             total.push_back(f.stats.total_s);
             sweep.push_back(f.stats.sweep_s);
             imbalance.push_back(load_imbalance(f.stats.worker_busy_s));

@@ -6,6 +6,7 @@
 
 #include "datasets/data_dir.hpp"
 #include "datasets/transfer_function_io.hpp"
+#include "reports/lib/frame_disturbance.hpp"
 #include "reports/lib/host_probe.hpp"
 #include "reports/lib/metrics.hpp"
 #include "reports/lib/paper_figures.hpp"
@@ -117,17 +118,31 @@ std::optional<double> median_busiest_share(const json& series, int p) {
   return median(shares);
 }
 
+// The most of its tile time that any of a series' p-processor frames spent off its cores (0:
+// not recorded).
+double most_time_off_core(const json& series, int p) {
+  double most = 0;
+  const std::string at = std::to_string(p);
+  if (series.contains("views"))
+    for (const json& v : series["views"])
+      if (v.contains("tile_time_off_core") && v["tile_time_off_core"].contains(at))
+        most = std::max(most, v["tile_time_off_core"][at].get<double>());
+  return most;
+}
+
 // A measured 2-processor point whose views recorded their busiest worker's share.
 struct TwoProcessorCell {
   std::string label;
   double speedup, share;
+  double off_core;  // the most tile time a 2-processor frame of it spent off its cores
 };
 std::vector<TwoProcessorCell> two_processor_cells(const json& series) {
   std::vector<TwoProcessorCell> cells;
   for (const json& s : series) {
     const json* two = series_point(s, 2);
     const std::optional<double> w = median_busiest_share(s, 2);
-    if (two && (*two)["source"] == "measured" && w) cells.push_back({s["label"], (*two)["speedup"], *w});
+    if (two && (*two)["source"] == "measured" && w)
+      cells.push_back({s["label"], (*two)["speedup"], *w, most_time_off_core(s, 2)});
   }
   return cells;
 }
@@ -211,13 +226,15 @@ std::string workers_markdown(const json& series) {
   std::vector<std::vector<std::string>> rows;
   for (const TwoProcessorCell& c : two_processor_cells(series))
     rows.push_back({c.label, fmt("%.2f", c.speedup), fmt("%.3f", c.share), fmt("%.2f", 1 / c.share),
-                    c.share < 1 ? fmt("%.2f", 1 / (1 - c.share)) : "-", fmt("%.2f", c.speedup * c.share)});
+                    c.share < 1 ? fmt("%.2f", 1 / (1 - c.share)) : "-", fmt("%.2f", c.speedup * c.share),
+                    fmt("%.3f", c.off_core)});
   if (rows.empty()) return "";
   return "\n## Two processors against their workers\n\nThe busiest worker's share of each 2-processor frame's work "
          "(its tiles weighed by their thread CPU in the 1-processor frame of the same view; median over views): the "
-         "pair's speedup over its faster core alone is 1/share, over its slower one 1/(1 - share).\n\n" +
+         "pair's speedup over its faster core alone is 1/share, over its slower one 1/(1 - share). Off core: the most "
+         "of its tile time that a kept 2-processor frame's workers spent off their cores.\n\n" +
          markdown_table({"dataset, size", "p=2 speedup", "busiest worker's share", "1/share", "1/(1 - share)",
-                         "speedup × share"},
+                         "speedup × share", "off core"},
                         rows);
 }
 
@@ -313,11 +330,13 @@ std::vector<Claim> table1_claims(const json& r) {
       const double e = c.speedup * c.share;
       lo = std::min(lo, e), hi = std::max(hi, e);
       short_cells += e < kWorkersAllow;
-      ev.push_back({{"series", c.label}, {"speedup", c.speedup}, {"busiest_worker_share", c.share}, {"speedup_times_share", e}});
+      ev.push_back({{"series", c.label}, {"speedup", c.speedup}, {"busiest_worker_share", c.share}, {"speedup_times_share", e},
+                    {"most_tile_time_off_core", c.off_core}});
       if (c.speedup < 1.8) {
         if (!below.empty()) below += "; ";
         below += c.label + " " + fmt("%.2f", c.speedup) + ", its busiest worker at " + fmt("%.3f", c.share) +
-                 " of the work (1/w = " + fmt("%.2f", 1 / c.share) + ")";
+                 " of the work (1/w = " + fmt("%.2f", 1 / c.share) + "), its frames at most " +
+                 fmt("%.1f", 100 * c.off_core) + "% of their tile time off their cores";
       }
     }
     if (cells.empty())
@@ -464,9 +483,9 @@ ReproArtefact run_table1(ReproContext& ctx) {
           fault_source = c.perf_complete() ? "perf software events" : "getrusage";
         }
         return fs;
-      });
+      }, OffCoreJudge{});
       json view = {{"view", v}, {"rot_y_deg", views[v]}, {"frame_s", json::object()}, {"host_probe_s", json::object()},
-                   {"busiest_worker_share", json::object()}};
+                   {"busiest_worker_share", json::object()}, {"tile_time_off_core", json::object()}};
       const auto first = std::find(measured.begin(), measured.end(), 1);
       const Frame* frame_one = first == measured.end() ? nullptr : &frames[first - measured.begin()];
       for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -478,6 +497,7 @@ ReproArtefact run_table1(ReproContext& ctx) {
         faults_at[measured[i]].push_back(view_faults[i]);
         view["frame_s"][std::to_string(measured[i])] = frames[i].stats.total_s;
         view["host_probe_s"][std::to_string(measured[i])] = view_probes[i];
+        view["tile_time_off_core"][std::to_string(measured[i])] = tile_time_off_core(frames[i]);
       }
       per_view.push_back(std::move(view));
     }
@@ -527,6 +547,10 @@ ReproArtefact run_table1(ReproContext& ctx) {
                   "speedup above its processor count is set against its views' own speedups and the probe's change.");
   notes.push_back("Each view's multi-processor frames record their busiest worker's share of the work, the tiles weighed "
                   "by their thread CPU in the view's 1-processor frame: the two cores' speeds in that very frame.");
+  notes.push_back("Each frame records the share of its tile time its workers were off their cores (each tile's wall time "
+                  "less its thread CPU time: the core ran something else), and a view is rendered again, within the "
+                  "gate's retries, when a frame's share exceeds " + fmt("%.0f", 100 * kMostTimeOffCore) +
+                  "%: a frame on every core loses its time to any process that wakes, one on fewer cores leaves it a core.");
   notes.push_back("Tiling: square tiles of " + std::to_string(plan.tile_pixels) +
                   " pixels, dynamic scheduler (the paper's tile counter). The paper's own tiling for Table 1 is not "
                   "known here.");
