@@ -120,6 +120,9 @@ TEST_CASE("a renderer's set-up arrays and bins stop growing once every view was 
   REQUIRE(after_two.setup_scratch == after_one_turn.setup_scratch);
   REQUIRE(after_two.bins == after_one_turn.bins);
   REQUIRE(after_two.bins > 0);
+  // One chunk of faces, so one binning worker: its scratch too has met the largest view.
+  REQUIRE(fx.topo.face_count() <= FaceBins::kChunkFaces);
+  REQUIRE(after_two.culling_scratch == after_one_turn.culling_scratch);
   REQUIRE(f.image.rgba.data() == image);  // the frame's image was reused, not reallocated
 }
 
@@ -146,5 +149,8 @@ TEST_CASE("renderer memory by component adds up to the sizes the mesh implies", 
   std::size_t listed = 0;
   for (const TileRecord& t : f.tiles) listed += t.candidate_faces;
   REQUIRE(m.bins >= listed * sizeof(std::uint64_t));
+  // ... and the binning worker's scratch held them all at once (one chunk), with a stamp and a
+  // count per tile.
+  REQUIRE(m.culling_scratch >= listed * sizeof(FaceBins::Listed) + (2 * f.tiles.size() + 1) * sizeof(std::uint32_t));
   REQUIRE(m.total() == m.view_setup + m.setup_scratch + m.empty_space + m.bins + m.culling_scratch + m.workers);
 }

@@ -13,7 +13,7 @@ std::size_t CullingBuffers::bin_bytes() const {
 }
 
 std::size_t CullingBuffers::scratch_bytes() const {
-  std::size_t b = 0;
+  std::size_t b = bins.scratch_bytes();
   for (const auto& s : radix_scratch) b += s.value.capacity() * sizeof(std::uint64_t);
   for (const auto& s : face_stamp) b += s.value.capacity() * sizeof(std::uint32_t);
   return b;

@@ -33,7 +33,7 @@ struct CullingBuffers {
   std::vector<OwnLine<std::vector<std::uint64_t>>> radix_scratch;  // per worker
   std::vector<OwnLine<std::vector<std::uint32_t>>> face_stamp;     // per worker (octree)
   std::size_t bin_bytes() const;      // the bins: sized by the view's faces and tiles
-  std::size_t scratch_bytes() const;  // per-worker radix buffers and stamps
+  std::size_t scratch_bytes() const;  // per-worker binning scratch, radix buffers and stamps
   std::size_t bytes() const { return bin_bytes() + scratch_bytes(); }
 };
 

@@ -31,7 +31,7 @@ struct RendererMemory {
   std::size_t setup_scratch = 0; // per cell: farthest vertex depth
   std::size_t empty_space = 0;   // the visible region's face cells
   std::size_t bins = 0;          // the bins and their cursors
-  std::size_t culling_scratch = 0;  // per-worker radix buffers and octree stamps
+  std::size_t culling_scratch = 0;  // per-worker binning scratch, radix buffers and octree stamps
   std::size_t workers = 0;       // per-worker keys and vertex stamps
   std::size_t total() const { return view_setup + setup_scratch + empty_space + bins + culling_scratch + workers; }
 };

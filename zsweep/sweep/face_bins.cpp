@@ -1,6 +1,7 @@
 #include "zsweep/sweep/face_bins.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 
 #include "zsweep/core/worker_pool.hpp"
@@ -68,6 +69,14 @@ std::size_t FaceBins::bytes() const {
   return b;
 }
 
+std::size_t FaceBins::scratch_bytes() const {
+  std::size_t b = 0;
+  for (const auto& s : scratch)
+    b += s.value.listed.capacity() * sizeof(Listed) +
+         (s.value.stamp.capacity() + s.value.count.capacity()) * sizeof(std::uint32_t);
+  return b;
+}
+
 std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles, int width, int height, FaceBins& bins) {
   const TileLocator loc(tiles, width, height);
   const PixelRect screen{0, 0, width, height};
@@ -79,14 +88,20 @@ std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles
   if (bins.chunk_keys.size() < chunks) bins.chunk_keys.resize(chunks);
   bins.chunk_offsets.resize(chunks * (nt + 1));
   std::vector<std::size_t> undrawn(chunks, 0);
-  parallel_for(0, chunks, 1, [&](const auto& range) {
-    struct Listed {
-      std::uint32_t tile;
-      std::uint64_t key;
-    };
-    std::vector<Listed> listed;
-    std::vector<std::uint32_t> stamp(nt, ~0u), count(nt + 1);
-    for (std::size_t c = range.begin(); c != range.end(); ++c) {
+  // Chunks handed out by a shared counter, as parallel_for does, but to workers that know their
+  // index: each fills its own scratch.
+  const int workers = static_cast<int>(std::clamp<std::size_t>(chunks, 1, std::max(1, current_concurrency())));
+  if (bins.scratch.size() < static_cast<std::size_t>(workers)) bins.scratch.resize(workers);
+  std::atomic<std::size_t> next{0};
+  WorkerPool::shared().run(workers, [&](int w) {
+    FaceBins::Scratch& scratch = bins.scratch[w].value;
+    std::vector<FaceBins::Listed>& listed = scratch.listed;
+    std::vector<std::uint32_t>& stamp = scratch.stamp;
+    std::vector<std::uint32_t>& count = scratch.count;
+    // Face ids repeat from frame to frame: every stamp is reset.
+    stamp.assign(nt, ~0u);
+    count.resize(nt + 1);
+    for (std::size_t c; (c = next.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
       listed.clear();
       for (std::size_t f = c * kChunkFaces, end = std::min(nf, f + kChunkFaces); f < end; ++f) {
         if (view.face_cells[f][0] == kNoCell) continue;
@@ -106,12 +121,12 @@ std::size_t bin_faces(const ViewSetup& view, const std::vector<PixelRect>& tiles
       }
       // The chunk's keys by tile, in the order listed (ascending id): a counting sort.
       std::fill(count.begin(), count.end(), 0u);
-      for (const Listed& l : listed) ++count[l.tile + 1];
+      for (const FaceBins::Listed& l : listed) ++count[l.tile + 1];
       for (std::size_t t = 0; t < nt; ++t) count[t + 1] += count[t];
       std::copy(count.begin(), count.end(), bins.chunk_offsets.begin() + static_cast<std::ptrdiff_t>(c * (nt + 1)));
       BigVector<std::uint64_t>& keys = bins.chunk_keys[c];
       keys.resize(listed.size());
-      for (const Listed& l : listed) keys[count[l.tile]++] = l.key;
+      for (const FaceBins::Listed& l : listed) keys[count[l.tile]++] = l.key;
     }
   });
   std::size_t total = 0;

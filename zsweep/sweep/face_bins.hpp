@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "zsweep/core/big_vector.hpp"
+#include "zsweep/core/own_line.hpp"
 #include "zsweep/raster/face_raster.hpp"
 #include "zsweep/raster/pixel_rect.hpp"
 #include "zsweep/raster/view_setup.hpp"
@@ -23,6 +24,18 @@ struct FaceBins {
   std::vector<BigVector<std::uint64_t>> chunk_keys;  // per chunk: its keys by tile, ascending id within
   std::vector<std::uint32_t> chunk_offsets;          // per chunk: tiles + 1 offsets into its keys
 
+  // What a binning worker fills per chunk before placing it, kept with the bins so that a later
+  // frame writes into memory an earlier one faulted in, instead of a fresh allocation per chunk.
+  struct Listed {
+    std::uint32_t tile;
+    std::uint64_t key;
+  };
+  struct Scratch {
+    std::vector<Listed> listed;                // the chunk's (tile, key) pairs in face order
+    std::vector<std::uint32_t> stamp, count;   // per tile: last face listed; then the counting sort
+  };
+  std::vector<OwnLine<Scratch>> scratch;       // per binning worker
+
   // Tile t's keys appended to `keys` in ascending face id.
   template <class Keys>
   void append_tile(std::size_t t, Keys& keys) const {
@@ -32,7 +45,8 @@ struct FaceBins {
     }
   }
   std::size_t size() const;   // keys over all tiles
-  std::size_t bytes() const;  // capacities
+  std::size_t bytes() const;  // capacities of the keys and offsets
+  std::size_t scratch_bytes() const;  // capacities of the workers' scratch
 };
 
 // Tiles must partition the W×H screen. Reuses the arrays of `bins` (a Renderer's frames after

@@ -105,6 +105,19 @@ std::optional<double> busiest_worker_share(const Frame& one, const Frame& at) {
   return most / total;
 }
 
+// When the last of a frame's workers began its first tile, from the start of the sweep: a worker
+// the pool woke late, or one whose core was busy, starts its share of the tiles late.
+double last_worker_start_s(const Frame& f) {
+  std::map<int, double> first;
+  for (const TileRecord& t : f.tiles) {
+    auto [it, fresh] = first.emplace(t.worker, t.start_s);
+    if (!fresh) it->second = std::min(it->second, t.start_s);
+  }
+  double last = 0;
+  for (const auto& [worker, start] : first) last = std::max(last, start);
+  return last;
+}
+
 // The median over a series' views of its busiest worker's share at p processors (nullopt: none
 // recorded).
 std::optional<double> median_busiest_share(const json& series, int p) {
@@ -485,7 +498,8 @@ ReproArtefact run_table1(ReproContext& ctx) {
         return fs;
       }, OffCoreJudge{});
       json view = {{"view", v}, {"rot_y_deg", views[v]}, {"frame_s", json::object()}, {"host_probe_s", json::object()},
-                   {"busiest_worker_share", json::object()}, {"tile_time_off_core", json::object()}};
+                   {"busiest_worker_share", json::object()}, {"tile_time_off_core", json::object()},
+                   {"phases_s", json::object()}, {"last_worker_start_s", json::object()}};
       const auto first = std::find(measured.begin(), measured.end(), 1);
       const Frame* frame_one = first == measured.end() ? nullptr : &frames[first - measured.begin()];
       for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -498,6 +512,9 @@ ReproArtefact run_table1(ReproContext& ctx) {
         view["frame_s"][std::to_string(measured[i])] = frames[i].stats.total_s;
         view["host_probe_s"][std::to_string(measured[i])] = view_probes[i];
         view["tile_time_off_core"][std::to_string(measured[i])] = tile_time_off_core(frames[i]);
+        const FrameStats& st = frames[i].stats;
+        view["phases_s"][std::to_string(measured[i])] = {{"setup", st.setup_s}, {"cull", st.cull_s}, {"sweep", st.sweep_s}};
+        if (measured[i] > 1) view["last_worker_start_s"][std::to_string(measured[i])] = last_worker_start_s(frames[i]);
       }
       per_view.push_back(std::move(view));
     }
@@ -547,6 +564,8 @@ ReproArtefact run_table1(ReproContext& ctx) {
                   "speedup above its processor count is set against its views' own speedups and the probe's change.");
   notes.push_back("Each view's multi-processor frames record their busiest worker's share of the work, the tiles weighed "
                   "by their thread CPU in the view's 1-processor frame: the two cores' speeds in that very frame.");
+  notes.push_back("Each view records every frame's set-up, culling and sweep times, and for p > 1 when the last of "
+                  "its workers began its first tile (from the start of the sweep).");
   notes.push_back("Each frame records the share of its tile time its workers were off their cores (each tile's wall time "
                   "less its thread CPU time: the core ran something else), and a view is rendered again, within the "
                   "gate's retries, when a frame's share exceeds " + fmt("%.0f", 100 * kMostTimeOffCore) +
