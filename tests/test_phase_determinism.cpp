@@ -13,6 +13,7 @@
 #include "zsweep/render/empty_space.hpp"
 #include "zsweep/sweep/face_bins.hpp"
 #include "zsweep/sweep/face_octree.hpp"
+#include "zsweep/sweep/sweep_key.hpp"
 
 using namespace zs;
 
@@ -98,4 +99,38 @@ TEST_CASE("the set-up phases give identical arrays on every worker count", "[ren
       REQUIRE(mine == theirs);
     }
   }
+}
+
+TEST_CASE("binning into a frame's bins again gives fresh bins' keys and reuses its scratch", "[renderer][determinism]") {
+  Phases p = run_phases(2);
+  std::vector<PixelRect> tiles;
+  for (int y = 0; y < 72; y += 9)
+    for (int x = 0; x < 80; x += 10) tiles.push_back({x, y, x + 10, y + 9});
+  // The same view binned again into the bins it filled: every face is listed where a fresh
+  // binning lists it.
+  const std::size_t scratch_bytes = p.bins.scratch_bytes();
+  REQUIRE(scratch_bytes > 0);
+  REQUIRE_FALSE(p.bins.scratch.empty());
+  const FaceBins::Listed* listed = p.bins.scratch[0].value.listed.data();
+  std::vector<std::vector<std::uint64_t>> fresh(p.bins.tiles);
+  for (std::size_t t = 0; t < p.bins.tiles; ++t) p.bins.append_tile(t, fresh[t]);
+  // Whatever the scratch holds from before must not matter: plant in each tile's stamp the id of
+  // the first face binning will list there.
+  std::vector<std::uint32_t>& stamp = p.bins.scratch[0].value.stamp;
+  REQUIRE(stamp.size() == p.bins.tiles);
+  for (std::size_t t = 0; t < p.bins.tiles; ++t)
+    if (!fresh[t].empty()) stamp[t] = key_id(fresh[t].front());
+  {
+    const ConcurrencyScope scope(2);
+    REQUIRE(bin_faces(p.view, tiles, 80, 72, p.bins) == p.undrawn);
+  }
+  for (std::size_t t = 0; t < p.bins.tiles; ++t) {
+    std::vector<std::uint64_t> again;
+    p.bins.append_tile(t, again);
+    REQUIRE(again == fresh[t]);
+  }
+  // One chunk of faces, so one binning worker, whose buffer held the chunk before.
+  REQUIRE(p.view.face_count <= FaceBins::kChunkFaces);
+  CHECK(p.bins.scratch_bytes() == scratch_bytes);
+  CHECK(p.bins.scratch[0].value.listed.data() == listed);
 }

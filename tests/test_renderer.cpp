@@ -120,9 +120,6 @@ TEST_CASE("a renderer's set-up arrays and bins stop growing once every view was 
   REQUIRE(after_two.setup_scratch == after_one_turn.setup_scratch);
   REQUIRE(after_two.bins == after_one_turn.bins);
   REQUIRE(after_two.bins > 0);
-  // One chunk of faces, so one binning worker: its scratch too has met the largest view.
-  REQUIRE(fx.topo.face_count() <= FaceBins::kChunkFaces);
-  REQUIRE(after_two.culling_scratch == after_one_turn.culling_scratch);
   REQUIRE(f.image.rgba.data() == image);  // the frame's image was reused, not reallocated
 }
 
