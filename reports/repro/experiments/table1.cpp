@@ -105,6 +105,21 @@ std::optional<double> busiest_worker_share(const Frame& one, const Frame& at) {
   return most / total;
 }
 
+// The thread CPU a frame's tiles took over what the same tiles took in the 1-processor frame of
+// the same view (nullopt where the two frames' tiles differ): above 1 where the same work cost
+// more with every core busy.
+std::optional<double> tile_cpu_ratio(const Frame& one, const Frame& at) {
+  if (one.tiles.size() != at.tiles.size()) return std::nullopt;
+  double cpu_one = 0, cpu_at = 0;
+  for (std::size_t t = 0; t < at.tiles.size(); ++t) {
+    if (!(one.tiles[t].rect == at.tiles[t].rect)) return std::nullopt;
+    cpu_one += one.tiles[t].cpu_s;
+    cpu_at += at.tiles[t].cpu_s;
+  }
+  if (!(cpu_one > 0)) return std::nullopt;
+  return cpu_at / cpu_one;
+}
+
 // When the last of a frame's workers began its first tile, from the start of the sweep: a worker
 // the pool woke late, or one whose core was busy, starts its share of the tiles late.
 double last_worker_start_s(const Frame& f) {
@@ -118,44 +133,40 @@ double last_worker_start_s(const Frame& f) {
   return last;
 }
 
-// The median over a series' views of its busiest worker's share at p processors (nullopt: none
-// recorded).
-std::optional<double> median_busiest_share(const json& series, int p) {
-  if (!series.contains("views")) return std::nullopt;
-  std::vector<double> shares;
-  const std::string at = std::to_string(p);
-  for (const json& v : series["views"])
-    if (v.contains("busiest_worker_share") && v["busiest_worker_share"].contains(at))
-      shares.push_back(v["busiest_worker_share"][at]);
-  if (shares.empty()) return std::nullopt;
-  return median(shares);
-}
-
-// The most of its tile time that any of a series' p-processor frames spent off its cores (0:
-// not recorded).
-double most_time_off_core(const json& series, int p) {
-  double most = 0;
+// A per-view field's values at p processors over a series' views (those that recorded it).
+std::vector<double> view_values(const json& series, const char* field, int p) {
+  std::vector<double> values;
   const std::string at = std::to_string(p);
   if (series.contains("views"))
     for (const json& v : series["views"])
-      if (v.contains("tile_time_off_core") && v["tile_time_off_core"].contains(at))
-        most = std::max(most, v["tile_time_off_core"][at].get<double>());
-  return most;
+      if (v.contains(field) && v[field].contains(at)) values.push_back(v[field][at]);
+  return values;
+}
+
+// The median over a series' views of its busiest worker's share at p processors (nullopt: none
+// recorded).
+std::optional<double> median_busiest_share(const json& series, int p) {
+  const std::vector<double> shares = view_values(series, "busiest_worker_share", p);
+  if (shares.empty()) return std::nullopt;
+  return median(shares);
 }
 
 // A measured 2-processor point whose views recorded their busiest worker's share.
 struct TwoProcessorCell {
   std::string label;
   double speedup, share;
-  double off_core;  // the most tile time a 2-processor frame of it spent off its cores
+  double cpu_ratio;  // median over views of its tiles' CPU against the 1-processor frame's (1: not recorded)
+  double off_core;   // the most tile time a 2-processor frame of it spent off its cores (0: not recorded)
 };
 std::vector<TwoProcessorCell> two_processor_cells(const json& series) {
   std::vector<TwoProcessorCell> cells;
   for (const json& s : series) {
     const json* two = series_point(s, 2);
     const std::optional<double> w = median_busiest_share(s, 2);
-    if (two && (*two)["source"] == "measured" && w)
-      cells.push_back({s["label"], (*two)["speedup"], *w, most_time_off_core(s, 2)});
+    if (!two || (*two)["source"] != "measured" || !w) continue;
+    const std::vector<double> ratios = view_values(s, "tile_cpu_ratio", 2), off = view_values(s, "tile_time_off_core", 2);
+    cells.push_back({s["label"], (*two)["speedup"], *w, ratios.empty() ? 1.0 : median(ratios),
+                     off.empty() ? 0.0 : *std::max_element(off.begin(), off.end())});
   }
   return cells;
 }
@@ -240,14 +251,16 @@ std::string workers_markdown(const json& series) {
   for (const TwoProcessorCell& c : two_processor_cells(series))
     rows.push_back({c.label, fmt("%.2f", c.speedup), fmt("%.3f", c.share), fmt("%.2f", 1 / c.share),
                     c.share < 1 ? fmt("%.2f", 1 / (1 - c.share)) : "-", fmt("%.2f", c.speedup * c.share),
-                    fmt("%.3f", c.off_core)});
+                    fmt("%.3f", c.cpu_ratio), fmt("%.2f", c.speedup * c.share * c.cpu_ratio), fmt("%.3f", c.off_core)});
   if (rows.empty()) return "";
   return "\n## Two processors against their workers\n\nThe busiest worker's share of each 2-processor frame's work "
          "(its tiles weighed by their thread CPU in the 1-processor frame of the same view; median over views): the "
-         "pair's speedup over its faster core alone is 1/share, over its slower one 1/(1 - share). Off core: the most "
-         "of its tile time that a kept 2-processor frame's workers spent off their cores.\n\n" +
+         "pair's speedup over its faster core alone is 1/share, over its slower one 1/(1 - share). Tile CPU: the 2-processor "
+         "frame's tiles' thread CPU over the same tiles' in the 1-processor frame (median over views; above 1 where the "
+         "same work cost more with both cores busy). Off core: the most of its tile time that a kept 2-processor "
+         "frame's workers spent off their cores.\n\n" +
          markdown_table({"dataset, size", "p=2 speedup", "busiest worker's share", "1/share", "1/(1 - share)",
-                         "speedup × share", "off core"},
+                         "speedup × share", "tile CPU at 2 / at 1", "speedup × share × tile CPU", "off core"},
                         rows);
 }
 
@@ -344,12 +357,13 @@ std::vector<Claim> table1_claims(const json& r) {
       lo = std::min(lo, e), hi = std::max(hi, e);
       short_cells += e < kWorkersAllow;
       ev.push_back({{"series", c.label}, {"speedup", c.speedup}, {"busiest_worker_share", c.share}, {"speedup_times_share", e},
-                    {"most_tile_time_off_core", c.off_core}});
+                    {"tile_cpu_ratio", c.cpu_ratio}, {"most_tile_time_off_core", c.off_core}});
       if (c.speedup < 1.8) {
         if (!below.empty()) below += "; ";
         below += c.label + " " + fmt("%.2f", c.speedup) + ", its busiest worker at " + fmt("%.3f", c.share) +
-                 " of the work (1/w = " + fmt("%.2f", 1 / c.share) + "), its frames at most " +
-                 fmt("%.1f", 100 * c.off_core) + "% of their tile time off their cores";
+                 " of the work (1/w = " + fmt("%.2f", 1 / c.share) + "), its tiles at " + fmt("%.3f", c.cpu_ratio) +
+                 "x their 1-processor CPU, its frames at most " + fmt("%.1f", 100 * c.off_core) +
+                 "% of their tile time off their cores";
       }
     }
     if (cells.empty())
@@ -499,13 +513,17 @@ ReproArtefact run_table1(ReproContext& ctx) {
       }, OffCoreJudge{});
       json view = {{"view", v}, {"rot_y_deg", views[v]}, {"frame_s", json::object()}, {"host_probe_s", json::object()},
                    {"busiest_worker_share", json::object()}, {"tile_time_off_core", json::object()},
-                   {"phases_s", json::object()}, {"last_worker_start_s", json::object()}};
+                   {"tile_cpu_ratio", json::object()}, {"phases_s", json::object()},
+                   {"last_worker_start_s", json::object()}};
       const auto first = std::find(measured.begin(), measured.end(), 1);
       const Frame* frame_one = first == measured.end() ? nullptr : &frames[first - measured.begin()];
       for (std::size_t i = 0; i < frames.size(); ++i) {
-        if (frame_one && measured[i] > 1)
+        if (frame_one && measured[i] > 1) {
           if (const std::optional<double> w = busiest_worker_share(*frame_one, frames[i]))
             view["busiest_worker_share"][std::to_string(measured[i])] = *w;
+          if (const std::optional<double> r = tile_cpu_ratio(*frame_one, frames[i]))
+            view["tile_cpu_ratio"][std::to_string(measured[i])] = *r;
+        }
         identical &= image_hash(frames[i].image) == image_hash(frames.front().image);
         (measured[i] == 1 ? one : at[measured[i]]).push_back(frame_timing(frames[i]));
         faults_at[measured[i]].push_back(view_faults[i]);
@@ -565,7 +583,8 @@ ReproArtefact run_table1(ReproContext& ctx) {
   notes.push_back("Each view's multi-processor frames record their busiest worker's share of the work, the tiles weighed "
                   "by their thread CPU in the view's 1-processor frame: the two cores' speeds in that very frame.");
   notes.push_back("Each view records every frame's set-up, culling and sweep times, and for p > 1 when the last of "
-                  "its workers began its first tile (from the start of the sweep).");
+                  "its workers began its first tile (from the start of the sweep) and its tiles' thread CPU over the same "
+                  "tiles' in the 1-processor frame.");
   notes.push_back("Each frame records the share of its tile time its workers were off their cores (each tile's wall time "
                   "less its thread CPU time: the core ran something else), and a view is rendered again, within the "
                   "gate's retries, when a frame's share exceeds " + fmt("%.0f", 100 * kMostTimeOffCore) +
