@@ -14,6 +14,7 @@
 #include "reports/lib/frame_disturbance.hpp"
 #include "zsweep/mesh/mesh_topology.hpp"
 #include "zsweep/render/render_frame.hpp"
+#include "test_support.hpp"
 
 using namespace zs;
 using namespace zs::reports;
@@ -26,17 +27,6 @@ TileRecord tile(double start_s, double end_s, double cpu_s) {
   t.end_s = end_s;
   t.cpu_s = cpu_s;
   return t;
-}
-
-// The CPUs this process may run on.
-std::vector<int> allowed_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  return cpus;
 }
 
 }  // namespace
@@ -64,7 +54,7 @@ TEST_CASE("tile time off core: planted tiles", "[reports][disturbance]") {
 }
 
 TEST_CASE("tile time off core: a frame whose workers share their cores with spinners", "[reports][disturbance]") {
-  const std::vector<int> cpus = allowed_cpus();
+  const std::vector<int> cpus = test::allowed_cpus();
   REQUIRE_FALSE(cpus.empty());
   GridFieldSpec g;
   g.nx = g.ny = g.nz = 14;

@@ -20,6 +20,7 @@
 #include "counters/region_counters.hpp"
 #include "counters/thread_counters.hpp"
 #include "zsweep/core/thread_cpu_clock.hpp"
+#include "test_support.hpp"
 
 using namespace zs;
 
@@ -61,16 +62,6 @@ std::uint64_t value(const CounterValues& v, const char* name) {
   INFO(name);
   REQUIRE(x);
   return *x;
-}
-
-std::vector<int> allowed_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(0, sizeof set, &set) == 0)
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  return cpus;
 }
 
 void pin(int cpu) {
@@ -145,7 +136,7 @@ TEST_CASE("perf-sw backend: context switches, migrations and task-clock against 
   }
 
   // Pinning to another CPU moves the thread there at once.
-  const std::vector<int> cpus = allowed_cpus();
+  const std::vector<int> cpus = test::allowed_cpus();
   REQUIRE_FALSE(cpus.empty());
   tc.start();
   for (int i = 0; i < 10; ++i) pin(cpus[static_cast<std::size_t>(i) % cpus.size()]);

@@ -1,13 +1,16 @@
-// Helpers shared by the tests: locating the shared datasets loudly, and scratch directories.
+// Helpers shared by the tests: locating the shared datasets loudly, scratch directories, and the
+// CPUs the test may run on.
 #pragma once
 
 #include <catch2/catch.hpp>
 
+#include <sched.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "datasets/data_dir.hpp"
 
@@ -32,6 +35,17 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// The CPUs this process may run on (its affinity mask), ascending; empty if it cannot be read.
+inline std::vector<int> allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof set, &set) == 0)
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  return cpus;
 }
 
 }  // namespace zs::test

@@ -86,16 +86,23 @@ std::string side_by_side_markdown(const json& series) {
   return markdown_table(header, rows);
 }
 
+// Whether two frames of one view have the same tiles, in the same order.
+bool same_tiles(const Frame& a, const Frame& b) {
+  if (a.tiles.size() != b.tiles.size()) return false;
+  for (std::size_t t = 0; t < a.tiles.size(); ++t)
+    if (!(a.tiles[t].rect == b.tiles[t].rect)) return false;
+  return true;
+}
+
 // The share of a frame's work that its busiest worker swept, each tile weighed by its thread CPU
 // in the 1-processor frame of the same view. Tiles go to workers as they free up, so the shares
 // follow the workers' speeds in that very frame, whatever the host did between frames; nullopt
 // where the two frames' tiles differ.
 std::optional<double> busiest_worker_share(const Frame& one, const Frame& at) {
-  if (one.tiles.size() != at.tiles.size()) return std::nullopt;
+  if (!same_tiles(one, at)) return std::nullopt;
   double total = 0;
   std::map<int, double> by_worker;
   for (std::size_t t = 0; t < at.tiles.size(); ++t) {
-    if (!(one.tiles[t].rect == at.tiles[t].rect)) return std::nullopt;
     total += one.tiles[t].cpu_s;
     by_worker[at.tiles[t].worker] += one.tiles[t].cpu_s;
   }
@@ -109,10 +116,9 @@ std::optional<double> busiest_worker_share(const Frame& one, const Frame& at) {
 // the same view (nullopt where the two frames' tiles differ): above 1 where the same work cost
 // more with every core busy.
 std::optional<double> tile_cpu_ratio(const Frame& one, const Frame& at) {
-  if (one.tiles.size() != at.tiles.size()) return std::nullopt;
+  if (!same_tiles(one, at)) return std::nullopt;
   double cpu_one = 0, cpu_at = 0;
   for (std::size_t t = 0; t < at.tiles.size(); ++t) {
-    if (!(one.tiles[t].rect == at.tiles[t].rect)) return std::nullopt;
     cpu_one += one.tiles[t].cpu_s;
     cpu_at += at.tiles[t].cpu_s;
   }
